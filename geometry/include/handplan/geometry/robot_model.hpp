@@ -1,0 +1,91 @@
+// The robot description the core works on: a kinematic tree in modified
+// Denavit-Hartenberg form (Craig's convention, as Kautham's models), the joint
+// ranges in handplan's sign convention, the collision shapes per link, the
+// self-collision exemptions and the hand's PMD model. Filled on the host from
+// config/robots/*.json (tools/io), or at build time for firmware images.
+#pragma once
+
+#include <array>
+
+#include "handplan/config/capacities.hpp"
+#include "handplan/config/fixed.hpp"
+#include "handplan/geometry/pmd_model.hpp"
+#include "handplan/geometry/shape.hpp"
+#include "handplan/geometry/types.hpp"
+
+namespace handplan {
+
+using Name = FixedName<kNameLength>;
+
+// One degree of freedom of the configuration vector (arm joints in chain order,
+// then the 13 hand DOF in DESIGN.md's order). Range in radians.
+struct DofModel {
+  Name name;
+  double lower = 0.0;
+  double upper = 0.0;
+};
+
+// One kinematic frame ("link"). Its pose in the parent frame is
+//   pre * RotX(alpha) * TransX(a) * RotZ(theta + sign * ratio * q[dof]) * TransZ(d)
+// with q in handplan's convention (flexion and thumb rotation positive, the
+// opposite of Kautham's: sign = -1 there). dof = -1 for a fixed frame; a
+// coupled joint (distal follows medial 1:1) names its driver's dof with ratio 1.
+struct FrameModel {
+  Name name;
+  int parent = -1;        // frame index, -1 = robot base (world)
+  Pose pre;               // Kautham's PreTrans (identity when absent)
+  double alpha = 0.0;     // rad
+  double a = 0.0;         // m
+  double theta = 0.0;     // rad
+  double d = 0.0;         // m
+  int dof = -1;
+  double sign = 1.0;
+  double ratio = 1.0;
+};
+
+// What a robot shape is used for.
+enum class ShapeRole : std::uint8_t {
+  Collision,   // narrow phase, against the scene (padded) and self (unpadded)
+};
+
+struct RobotShape {
+  Name name;              // e.g. "index_proximal"
+  int frame = -1;         // the frame it is fixed to
+  Shape shape;            // shape.local: pose in that frame
+  // Broad phase: a capsule (segment p0-p1 in the frame, radius) that holds the
+  // whole shape; checked before any narrow test.
+  Vec3 bound_p0 = Vec3::Zero();
+  Vec3 bound_p1 = Vec3::Zero();
+  double bound_radius = 0.0;
+  bool hand = false;      // part of the hand (self-collision among hand shapes)
+};
+
+struct FramePair {
+  int a = -1;
+  int b = -1;
+};
+
+struct RobotModel {
+  Name name;
+  int arm_dofs = 0;                       // leading DOF that belong to the arm
+  int dof_count = 0;                      // arm_dofs + kHandDofs
+  std::array<DofModel, kMaxDofs> dofs{};
+  int frame_count = 0;                    // parents precede children
+  std::array<FrameModel, kMaxFrames> frames{};
+  int shape_count = 0;
+  std::array<RobotShape, kMaxRobotShapes> shapes{};
+  int allowed_count = 0;                  // frame pairs exempt from self-collision
+  std::array<FramePair, kMaxAllowedPairs> allowed{};
+  double scene_padding = 0.0;             // m, added to robot shapes against the scene only
+  PmdModel pmd;
+};
+
+// Index of the frame / dof with that name, or -1.
+int find_frame(const RobotModel& robot, const char* name) noexcept;
+int find_dof(const RobotModel& robot, const char* name) noexcept;
+
+// Normalized joint value in [0, 1] over the DOF's range, and back.
+inline double normalize(const DofModel& dof, double q) noexcept { return (q - dof.lower) / (dof.upper - dof.lower); }
+inline double denormalize(const DofModel& dof, double p) noexcept { return dof.lower + p * (dof.upper - dof.lower); }
+
+}  // namespace handplan

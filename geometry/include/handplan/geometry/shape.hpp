@@ -1,0 +1,36 @@
+// Collision shapes. Each lives in its own frame (Shape::local places it in its
+// parent: a robot link frame, or the world for obstacles). Capsules and
+// cylinders lie along their local z axis; half_length is half the straight part.
+#pragma once
+
+#include <array>
+#include <cstdint>
+
+#include "handplan/geometry/types.hpp"
+
+namespace handplan {
+
+enum class ShapeType : std::uint8_t { Sphere, Capsule, Cylinder, Box, Convex };
+
+constexpr const char* shape_type_name(ShapeType t) noexcept {
+  switch (t) {
+    case ShapeType::Sphere: return "sphere";
+    case ShapeType::Capsule: return "capsule";
+    case ShapeType::Cylinder: return "cylinder";
+    case ShapeType::Box: return "box";
+    case ShapeType::Convex: return "convex";
+  }
+  return "unknown";
+}
+
+struct Shape {
+  ShapeType type = ShapeType::Sphere;
+  double radius = 0.0;                 // sphere, capsule, cylinder
+  double half_length = 0.0;            // capsule, cylinder
+  Vec3 half_extents = Vec3::Zero();    // box
+  int vertex_count = 0;                // convex: vertices in the shape frame
+  std::array<Vec3, kMaxHullVertices> vertices{};
+  Pose local;                          // shape frame in its parent frame
+};
+
+}  // namespace handplan

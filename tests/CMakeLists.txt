@@ -1,0 +1,41 @@
+# doctest suites: one executable per area, every test case registered with ctest.
+find_package(doctest REQUIRED)
+include(doctest)
+
+# Test support: doctest main (with sweep count/seed options) and the allocation
+# counter (replaces operator new/delete and malloc & co. in normal builds; uses
+# the sanitizer allocator hooks under ASan).
+add_library(handplan_test_support STATIC support/test_main.cpp support/alloc_counter.cpp)
+target_include_directories(handplan_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
+target_link_libraries(handplan_test_support PUBLIC doctest::doctest handplan::config)
+target_compile_definitions(handplan_test_support PUBLIC
+  HANDPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  HANDPLAN_SHARED_DIR="${HANDPLAN_SHARED_DIR}"
+  HANDPLAN_BINARY_DIR="${PROJECT_BINARY_DIR}")
+handplan_strict_warnings(handplan_test_support)
+
+# handplan_test_suite(<area> LIBS <targets...> [LABELS <labels...>])
+# builds tests/<area>/*.cpp into handplan_tests_<area>.
+function(handplan_test_suite area)
+  cmake_parse_arguments(ARG "" "" "LIBS;LABELS" ${ARGN})
+  file(GLOB _srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/*.cpp)
+  if(NOT _srcs)
+    return()
+  endif()
+  set(_t handplan_tests_${area})
+  add_executable(${_t} ${_srcs})
+  # --whole-archive: the allocation counter's replacements of malloc/new must
+  # be linked even though nothing references them by name.
+  target_link_libraries(${_t} PRIVATE
+    "$<LINK_LIBRARY:WHOLE_ARCHIVE,handplan_test_support>" ${ARG_LIBS})
+  handplan_strict_warnings(${_t})
+  doctest_discover_tests(${_t} PROPERTIES LABELS "${area};${ARG_LABELS}"
+                         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+endfunction()
+
+handplan_test_suite(geometry LIBS handplan::geometry)
+if(HANDPLAN_BUILD_TOOLS)
+  handplan_test_suite(planner LIBS handplan::planner handplan_io)
+  handplan_test_suite(tools LIBS handplan_io)
+endif()
+add_subdirectory(install)

@@ -1,0 +1,6 @@
+cmake_minimum_required(VERSION 3.25)
+project(handplan_consumer LANGUAGES C CXX)
+find_package(handplan REQUIRED)
+add_executable(consumer main.cpp)
+target_link_libraries(consumer PRIVATE handplan::firmware_api handplan::geometry)
+target_compile_definitions(consumer PRIVATE HANDPLAN_DATA_DIR="${handplan_DATA_DIR}")

@@ -1,0 +1,42 @@
+# Host tools: JSON loading (nlohmann-json) into the core's plain structs, the
+# handplan CLI (CLI11), fitting tools, benchmarks. Host only; may allocate/throw.
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+
+# handplan_io: robot, scenario and result files <-> core structs.
+file(GLOB _io_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/io/*.cpp)
+add_library(handplan_io STATIC ${_io_srcs})
+target_include_directories(handplan_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/io)
+target_link_libraries(handplan_io PUBLIC handplan::planner nlohmann_json::nlohmann_json)
+target_compile_definitions(handplan_io PRIVATE
+  HANDPLAN_SOURCE_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config"
+  HANDPLAN_INSTALL_DATA_DIR="${CMAKE_INSTALL_FULL_DATADIR}/handplan")
+handplan_strict_warnings(handplan_io)
+
+# The handplan command.
+file(GLOB _cli_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
+add_executable(handplan ${_cli_srcs})
+target_link_libraries(handplan PRIVATE handplan_io CLI11::CLI11)
+handplan_strict_warnings(handplan)
+install(TARGETS handplan RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+# One executable per file in tools/fit/ (fitting tools).
+file(GLOB _fit_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fit/*.cpp)
+foreach(_src ${_fit_srcs})
+  get_filename_component(_name ${_src} NAME_WE)
+  add_executable(${_name} ${_src})
+  target_link_libraries(${_name} PRIVATE handplan_io CLI11::CLI11)
+  handplan_strict_warnings(${_name})
+endforeach()
+
+# Micro-benchmarks (Google Benchmark): one executable per file in tools/bench/.
+if(HANDPLAN_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  file(GLOB _bench_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench/*.cpp)
+  foreach(_src ${_bench_srcs})
+    get_filename_component(_name ${_src} NAME_WE)
+    add_executable(${_name} ${_src})
+    target_link_libraries(${_name} PRIVATE handplan_io benchmark::benchmark)
+    handplan_strict_warnings(${_name})
+  endforeach()
+endif()

@@ -1,0 +1,2 @@
+#include <cstdio>
+int main() { std::puts("handplan: under construction"); return 0; }
