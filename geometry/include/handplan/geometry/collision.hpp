@@ -1,0 +1,48 @@
+// Narrow-phase intersection of two placed shapes: closed form for sphere and
+// capsule pairs (segment-segment distance), libccd (GJK/MPR, support
+// functions over the shape types) for boxes, cylinders and convex polytopes,
+// with a bounding-sphere rejection first. Allocation-free.
+//
+// `margin` inflates a shape by a sphere of that radius (Minkowski sum): the
+// robot's scene padding. Touching counts as intersecting. When libccd hits its
+// iteration cap the pair counts as colliding (the conservative answer).
+#pragma once
+
+#include <cstdint>
+
+#include "handplan/geometry/shape.hpp"
+#include "handplan/geometry/types.hpp"
+
+namespace handplan {
+
+struct CollisionStats {
+  std::uint64_t tests = 0;            // calls of shapes_intersect
+  std::uint64_t bound_rejects = 0;    // answered by the bounding spheres
+  std::uint64_t closed_form = 0;      // answered in closed form
+  std::uint64_t ccd_calls = 0;        // answered by libccd
+  std::uint64_t support_calls = 0;    // support-function evaluations inside libccd
+  std::uint64_t iteration_caps = 0;   // libccd ran out of iterations (counted as collision)
+};
+
+// A shape placed in the world: `pose` is the world pose of the shape's own
+// frame (that is, parent pose * shape.local), `margin` its inflation (m).
+struct PlacedShape {
+  const Shape* shape = nullptr;
+  Pose pose;
+  double margin = 0.0;
+};
+
+// Bounding sphere of a shape in its own frame (centre, radius), margin excluded.
+struct BoundingSphere {
+  Vec3 center = Vec3::Zero();
+  double radius = 0.0;
+};
+BoundingSphere bounding_sphere(const Shape& shape) noexcept;
+
+// True when the two (inflated) shapes intersect or touch.
+bool shapes_intersect(const PlacedShape& a, const PlacedShape& b, CollisionStats* stats = nullptr) noexcept;
+
+// Squared distance between segments [p0,p1] and [q0,q1] (closed form).
+double segment_segment_distance_sq(const Vec3& p0, const Vec3& p1, const Vec3& q0, const Vec3& q1) noexcept;
+
+}  // namespace handplan
