@@ -17,6 +17,7 @@ handplan_strict_warnings(handplan_io)
 file(GLOB _cli_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 add_executable(handplan ${_cli_srcs})
 target_link_libraries(handplan PRIVATE handplan_io CLI11::CLI11)
+target_compile_definitions(handplan PRIVATE HANDPLAN_CLI_VERSION="${PROJECT_VERSION}")
 handplan_strict_warnings(handplan)
 install(TARGETS handplan RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 

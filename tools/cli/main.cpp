@@ -1,2 +1,22 @@
+// The handplan command: check (and, as they land, plan, bench, validate).
+#include <CLI/CLI.hpp>
+
 #include <cstdio>
-int main() { std::puts("handplan: under construction"); return 0; }
+#include <iostream>
+
+#include "commands.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"handplan: a heap-free PMD-subspace motion planner for anthropomorphic hand-arm systems"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", std::string(HANDPLAN_CLI_VERSION));
+  handplan::cli::add_check_command(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    // --help prints and exits 0; bad arguments are bad input (exit 2).
+    const int rc = app.exit(e);
+    return rc == 0 ? 0 : handplan::cli::kExitBadInput;
+  }
+  return handplan::cli::exit_code();
+}

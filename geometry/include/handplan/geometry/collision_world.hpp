@@ -1,0 +1,97 @@
+// The collision world: one robot against a fixed-capacity scene, plus the
+// robot's self-collision. A check can say which pair collided (names via the
+// robot's shapes and the scene's obstacles).
+//
+// Robot shapes are inflated by robot.scene_padding against the scene only;
+// self-collision uses the unpadded, tight shapes (adjacent SAH fingers are
+// ~4 mm apart). Self pairs whose two frames both lie in the palm's subtree do
+// not depend on the arm ("hand pairs"): the planner caches their verdict per
+// hand sample.
+#pragma once
+
+#include <array>
+#include <cstdint>
+
+#include "handplan/config/capacities.hpp"
+#include "handplan/config/status.hpp"
+#include "handplan/geometry/collision.hpp"
+#include "handplan/geometry/kinematics.hpp"
+#include "handplan/geometry/robot_model.hpp"
+
+namespace handplan {
+
+struct Obstacle {
+  Name name;
+  Shape shape;   // shape.local: pose in the world
+};
+
+struct Scene {
+  int count = 0;
+  std::array<Obstacle, kMaxObstacles> obstacles{};
+};
+
+enum class ContactKind : std::uint8_t { None, Self, Scene };
+
+// What a failed check hit: robot shape `a` against robot shape `b` (Self) or
+// obstacle `b` (Scene).
+struct Contact {
+  ContactKind kind = ContactKind::None;
+  int a = -1;
+  int b = -1;
+};
+
+struct ShapePair {
+  std::int16_t a = -1;
+  std::int16_t b = -1;
+};
+
+class CollisionWorld {
+ public:
+  // Binds the robot and the scene (both must outlive the world) and builds the
+  // self-collision pair lists. InvalidArgument for null pointers or an
+  // inconsistent model; CapacityExhausted if the pair lists overflow.
+  Status init(const RobotModel* robot, const Scene* scene) noexcept;
+  // Replace the scene (same robot).
+  Status set_scene(const Scene* scene) noexcept;
+
+  const RobotModel& robot() const noexcept { return *robot_; }
+  const Scene& scene() const noexcept { return *scene_; }
+
+  // Everything: forward kinematics, then self and scene checks.
+  bool config_free(const DofVector& q, Contact* contact = nullptr) noexcept;
+  // The parts, on poses computed by forward_kinematics().
+  bool hand_self_free(const FramePoses& poses, Contact* contact = nullptr) noexcept;
+  bool arm_self_free(const FramePoses& poses, Contact* contact = nullptr) noexcept;
+  bool scene_free(const FramePoses& poses, Contact* contact = nullptr) noexcept;
+
+  // First frame index of the hand (the palm's first child); frames before it
+  // depend on the arm DOF only.
+  int first_hand_frame() const noexcept { return first_hand_frame_; }
+  int hand_pair_count() const noexcept { return hand_pair_count_; }
+  int arm_pair_count() const noexcept { return arm_pair_count_; }
+  const ShapePair& hand_pair(int i) const noexcept { return hand_pairs_[static_cast<std::size_t>(i)]; }
+
+  CollisionStats stats;          // narrow-phase counters, accumulated
+  std::uint64_t checks = 0;      // config_free calls
+
+ private:
+  bool pair_free(int sa, int sb, const FramePoses& poses) noexcept;
+
+  const RobotModel* robot_ = nullptr;
+  const Scene* scene_ = nullptr;
+  int first_hand_frame_ = 0;
+  int hand_pair_count_ = 0;
+  int arm_pair_count_ = 0;
+  std::array<ShapePair, kMaxSelfPairs> hand_pairs_{};
+  std::array<ShapePair, kMaxSelfPairs> arm_pairs_{};
+  std::array<BoundingSphere, kMaxRobotShapes> robot_bounds_{};    // in shape frames
+  std::array<BoundingSphere, kMaxObstacles> obstacle_bounds_{};   // in the world
+  FramePoses poses_;
+};
+
+// Is frame `f` the frame `root` or one of its descendants?
+bool frame_in_subtree(const RobotModel& robot, int f, int root) noexcept;
+// Is the pair of frames exempt from self-collision?
+bool frames_allowed(const RobotModel& robot, int fa, int fb) noexcept;
+
+}  // namespace handplan

@@ -1,0 +1,166 @@
+#include "handplan/geometry/collision_world.hpp"
+
+#include <cmath>
+
+namespace handplan {
+namespace {
+
+// Squared distance from point x to segment [p0, p1].
+double point_segment_distance_sq(const Vec3& x, const Vec3& p0, const Vec3& p1) noexcept {
+  const Vec3 d = p1 - p0;
+  const double len_sq = d.squaredNorm();
+  double t = len_sq > 0.0 ? (x - p0).dot(d) / len_sq : 0.0;
+  t = t < 0.0 ? 0.0 : (t > 1.0 ? 1.0 : t);
+  return (p0 + t * d - x).squaredNorm();
+}
+
+}  // namespace
+
+bool frame_in_subtree(const RobotModel& robot, int f, int root) noexcept {
+  for (int i = f, guard = 0; i >= 0 && guard <= kMaxFrames; i = robot.frames[static_cast<std::size_t>(i)].parent, ++guard) {
+    if (i == root) return true;
+  }
+  return false;
+}
+
+bool frames_allowed(const RobotModel& robot, int fa, int fb) noexcept {
+  for (int i = 0; i < robot.allowed_count; ++i) {
+    const FramePair& p = robot.allowed[static_cast<std::size_t>(i)];
+    if ((p.a == fa && p.b == fb) || (p.a == fb && p.b == fa)) return true;
+  }
+  return false;
+}
+
+Status CollisionWorld::init(const RobotModel* robot, const Scene* scene) noexcept {
+  if (robot == nullptr || scene == nullptr) return Status::InvalidArgument;
+  if (robot->frame_count <= 0 || robot->frame_count > kMaxFrames || robot->shape_count < 0 ||
+      robot->shape_count > kMaxRobotShapes || robot->dof_count > kMaxDofs) {
+    return Status::InvalidArgument;
+  }
+  robot_ = robot;
+  // The hand starts at the first frame driven by a hand DOF; its parent is the hand root (palm).
+  first_hand_frame_ = robot->frame_count;
+  for (int i = 0; i < robot->frame_count; ++i) {
+    if (robot->frames[static_cast<std::size_t>(i)].dof >= robot->arm_dofs) {
+      first_hand_frame_ = i;
+      break;
+    }
+  }
+  const int hand_root = first_hand_frame_ < robot->frame_count
+                            ? robot->frames[static_cast<std::size_t>(first_hand_frame_)].parent
+                            : -1;
+  // Every frame from first_hand_frame_ on must hang below the hand root, so
+  // that incremental FK of the hand leaves the arm frames alone.
+  for (int i = first_hand_frame_; i < robot->frame_count; ++i) {
+    if (!frame_in_subtree(*robot, i, hand_root)) return Status::InvalidArgument;
+  }
+
+  hand_pair_count_ = 0;
+  arm_pair_count_ = 0;
+  for (int a = 0; a < robot->shape_count; ++a) {
+    const RobotShape& sa = robot->shapes[static_cast<std::size_t>(a)];
+    if (sa.frame < 0 || sa.frame >= robot->frame_count) return Status::InvalidArgument;
+    robot_bounds_[static_cast<std::size_t>(a)] = bounding_sphere(sa.shape);
+    for (int b = a + 1; b < robot->shape_count; ++b) {
+      const RobotShape& sb = robot->shapes[static_cast<std::size_t>(b)];
+      if (sa.frame == sb.frame || frames_allowed(*robot, sa.frame, sb.frame)) continue;
+      const bool hand_pair = hand_root >= 0 && frame_in_subtree(*robot, sa.frame, hand_root) &&
+                             frame_in_subtree(*robot, sb.frame, hand_root);
+      const ShapePair pair{static_cast<std::int16_t>(a), static_cast<std::int16_t>(b)};
+      if (hand_pair) {
+        if (hand_pair_count_ == kMaxSelfPairs) return Status::CapacityExhausted;
+        hand_pairs_[static_cast<std::size_t>(hand_pair_count_++)] = pair;
+      } else {
+        if (arm_pair_count_ == kMaxSelfPairs) return Status::CapacityExhausted;
+        arm_pairs_[static_cast<std::size_t>(arm_pair_count_++)] = pair;
+      }
+    }
+  }
+  return set_scene(scene);
+}
+
+Status CollisionWorld::set_scene(const Scene* scene) noexcept {
+  if (scene == nullptr || scene->count < 0 || scene->count > kMaxObstacles) return Status::InvalidArgument;
+  scene_ = scene;
+  for (int i = 0; i < scene->count; ++i) {
+    const Shape& s = scene->obstacles[static_cast<std::size_t>(i)].shape;
+    BoundingSphere b = bounding_sphere(s);
+    b.center = s.local.apply(b.center);
+    obstacle_bounds_[static_cast<std::size_t>(i)] = b;
+  }
+  return Status::Ok;
+}
+
+bool CollisionWorld::pair_free(int a, int b, const FramePoses& poses) noexcept {
+  const RobotShape& sa = robot_->shapes[static_cast<std::size_t>(a)];
+  const RobotShape& sb = robot_->shapes[static_cast<std::size_t>(b)];
+  const Pose& fa = poses.world[static_cast<std::size_t>(sa.frame)];
+  const Pose& fb = poses.world[static_cast<std::size_t>(sb.frame)];
+  // Broad phase: the two bounding capsules.
+  const double reach = sa.bound_radius + sb.bound_radius;
+  if (segment_segment_distance_sq(fa.apply(sa.bound_p0), fa.apply(sa.bound_p1), fb.apply(sb.bound_p0),
+                                  fb.apply(sb.bound_p1)) > reach * reach) {
+    ++stats.bound_rejects;
+    return true;
+  }
+  const PlacedShape pa{&sa.shape, fa * sa.shape.local, 0.0};
+  const PlacedShape pb{&sb.shape, fb * sb.shape.local, 0.0};
+  return !shapes_intersect(pa, pb, &stats);
+}
+
+bool CollisionWorld::hand_self_free(const FramePoses& poses, Contact* contact) noexcept {
+  for (int i = 0; i < hand_pair_count_; ++i) {
+    const ShapePair& p = hand_pairs_[static_cast<std::size_t>(i)];
+    if (!pair_free(p.a, p.b, poses)) {
+      if (contact != nullptr) *contact = Contact{ContactKind::Self, p.a, p.b};
+      return false;
+    }
+  }
+  return true;
+}
+
+bool CollisionWorld::arm_self_free(const FramePoses& poses, Contact* contact) noexcept {
+  for (int i = 0; i < arm_pair_count_; ++i) {
+    const ShapePair& p = arm_pairs_[static_cast<std::size_t>(i)];
+    if (!pair_free(p.a, p.b, poses)) {
+      if (contact != nullptr) *contact = Contact{ContactKind::Self, p.a, p.b};
+      return false;
+    }
+  }
+  return true;
+}
+
+bool CollisionWorld::scene_free(const FramePoses& poses, Contact* contact) noexcept {
+  const double pad = robot_->scene_padding;
+  for (int a = 0; a < robot_->shape_count; ++a) {
+    const RobotShape& sa = robot_->shapes[static_cast<std::size_t>(a)];
+    const Pose& fa = poses.world[static_cast<std::size_t>(sa.frame)];
+    const Vec3 p0 = fa.apply(sa.bound_p0);
+    const Vec3 p1 = fa.apply(sa.bound_p1);
+    for (int o = 0; o < scene_->count; ++o) {
+      const BoundingSphere& ob = obstacle_bounds_[static_cast<std::size_t>(o)];
+      const double reach = sa.bound_radius + pad + ob.radius;
+      if (point_segment_distance_sq(ob.center, p0, p1) > reach * reach) {
+        ++stats.bound_rejects;
+        continue;
+      }
+      const Obstacle& obstacle = scene_->obstacles[static_cast<std::size_t>(o)];
+      const PlacedShape pa{&sa.shape, fa * sa.shape.local, pad};
+      const PlacedShape pb{&obstacle.shape, obstacle.shape.local, 0.0};
+      if (shapes_intersect(pa, pb, &stats)) {
+        if (contact != nullptr) *contact = Contact{ContactKind::Scene, a, o};
+        return false;
+      }
+    }
+  }
+  return true;
+}
+
+bool CollisionWorld::config_free(const DofVector& q, Contact* contact) noexcept {
+  ++checks;
+  if (contact != nullptr) *contact = Contact{};
+  forward_kinematics(*robot_, q, poses_);
+  return hand_self_free(poses_, contact) && arm_self_free(poses_, contact) && scene_free(poses_, contact);
+}
+
+}  // namespace handplan

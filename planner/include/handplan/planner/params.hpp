@@ -1,0 +1,35 @@
+// Planner parameters: the scenario's "planner" block. Defaults are the paper's
+// (Section IV): Δ = 0.04, N = 8j, ρ = 0.05, T = 100, in normalized joint units.
+#pragma once
+
+#include <cstdint>
+
+namespace handplan {
+
+enum class EdgeMode : std::uint8_t {
+  Paper,  // every edge checked when added (the paper's step 2c)
+  Lazy,   // edges checked only along candidate paths
+};
+
+enum class PmdOrdering : std::uint8_t {
+  ByProjection,  // the paper's criterion: |p·ê_i|, smallest first
+  ByBoxSize,     // the paper's alternative: the box size λ_i, largest first
+};
+
+struct PlannerParams {
+  double delta = 0.04;          // Δ: spacing of the arm configurations along the line
+  int n_per_dim = 8;            // N = n_per_dim * j hand configurations in S
+  double rho = 0.05;            // ρ: radius of the arm neighbourhood for resampling
+  int max_trials = 100;         // T: resampling trials per failed (θ_k, s)
+  std::uint64_t seed = 1;
+  int max_nodes = 0;            // run-time roadmap cap; 0 = the compiled capacity
+  int k_neighbors = 10;         // K: nearest nodes tried per node in layers k-1, k, k+1
+  double edge_resolution = 0.01;  // local planner step (normalized units)
+  EdgeMode mode = EdgeMode::Lazy;
+  PmdOrdering ordering = PmdOrdering::ByProjection;
+  bool smoothing = true;
+  int smoothing_attempts = 50;
+  std::int64_t max_checks = 0;  // collision-check budget; 0 = unlimited
+};
+
+}  // namespace handplan

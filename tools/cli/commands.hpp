@@ -1,0 +1,20 @@
+// Subcommands of the handplan CLI. Each registers itself on the app and stores
+// its exit code (DESIGN.md §3: 0 success, 1 no path / in collision, 2 bad
+// input, 3 a capacity exhausted).
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+namespace handplan::cli {
+
+inline constexpr int kExitOk = 0;
+inline constexpr int kExitNoPath = 1;
+inline constexpr int kExitBadInput = 2;
+inline constexpr int kExitCapacity = 3;
+
+void add_check_command(CLI::App& app);
+
+void set_exit_code(int code);
+int exit_code();
+
+}  // namespace handplan::cli

@@ -1,0 +1,37 @@
+// Loading robot descriptions (config/robots/*.json, "handplan-robot/1") into
+// the core's RobotModel. Host only; throws LoadError naming file, key and
+// expectation.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "handplan/geometry/robot_model.hpp"
+#include "json_reader.hpp"
+
+namespace handplan::io {
+
+// What the loader knows beyond the core struct: file names, per-frame Kautham
+// names, the fingertip point, the published PMD data as read.
+struct RobotInfo {
+  std::string path;                     // the robot file
+  std::string geometry_path;            // the hand geometry file it referenced
+  std::vector<std::string> kautham_frame_names;
+  Vec3 fingertip = Vec3::Zero();        // point in every *_distal frame (m)
+  std::string angle_unit = "deg";
+};
+
+// The folders searched for robot names: the source tree's config/robots, then
+// the installed share folder.
+std::vector<std::string> robot_search_dirs();
+
+// Resolve a scenario's "robot" value: a name (config/robots/<name>.json) or,
+// when it contains '/' or ends in ".json", a path relative to `relative_to_dir`.
+std::string resolve_robot_path(const std::string& robot, const std::string& relative_to_dir);
+
+// Load a robot file. The model is large (fixed capacities): it is heap-allocated
+// here, on the host, once.
+std::unique_ptr<RobotModel> load_robot(const std::string& path, RobotInfo* info = nullptr);
+
+}  // namespace handplan::io

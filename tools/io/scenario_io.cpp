@@ -1,0 +1,233 @@
+#include "scenario_io.hpp"
+
+#include <cmath>
+#include <sstream>
+
+namespace handplan::io {
+namespace {
+
+std::string dir_of(const std::string& path) {
+  const auto slash = path.rfind('/');
+  return slash == std::string::npos ? std::string(".") : path.substr(0, slash);
+}
+
+Vec3 vec3(const std::vector<double>& v) { return Vec3(v[0], v[1], v[2]); }
+
+void read_obstacle(JsonObject& o, std::size_t index, double to_rad, Obstacle& out) {
+  const std::string fallback = "obstacle[" + std::to_string(index) + "]";
+  const std::string name = o.string_or("name", fallback);
+  if (name.empty() || name.size() > Name::capacity()) {
+    o.fail("name", "a name of 1 to " + std::to_string(Name::capacity()) + " characters");
+  }
+  out.name.assign(name.c_str());
+  const std::string type = o.string("type");
+  Shape& s = out.shape;
+  auto positive = [&](const std::string& key) {
+    const double v = o.number(key);
+    if (!(v > 0.0)) o.fail(key, "a positive length in metres");
+    return v;
+  };
+  if (type == "box") {
+    s.type = ShapeType::Box;
+    const auto size = o.numbers("size", 3);
+    for (double v : size) {
+      if (!(v > 0.0)) o.fail("size", "three positive full extents in metres");
+    }
+    s.half_extents = 0.5 * vec3(size);
+  } else if (type == "cylinder" || type == "capsule") {
+    s.type = type == "cylinder" ? ShapeType::Cylinder : ShapeType::Capsule;
+    s.radius = positive("radius");
+    s.half_length = 0.5 * o.number("length");
+    if (type == "cylinder" && !(s.half_length > 0.0)) o.fail("length", "a positive length in metres");
+    if (s.half_length < 0.0) o.fail("length", "a non-negative length in metres");
+  } else if (type == "sphere") {
+    s.type = ShapeType::Sphere;
+    s.radius = positive("radius");
+  } else if (type == "convex") {
+    s.type = ShapeType::Convex;
+    const auto& verts = o.at("vertices");
+    if (!verts.is_array() || verts.size() < 4 || verts.size() > static_cast<std::size_t>(kMaxHullVertices)) {
+      o.fail("vertices", "4 to " + std::to_string(kMaxHullVertices) + " [x, y, z] vertices");
+    }
+    s.vertex_count = static_cast<int>(verts.size());
+    for (std::size_t v = 0; v < verts.size(); ++v) {
+      s.vertices[v] = vec3(as_numbers(verts[v], o.file(), o.path("vertices[" + std::to_string(v) + "]"), 3));
+    }
+  } else {
+    o.fail("type", "one of \"box\", \"cylinder\", \"capsule\", \"sphere\", \"convex\"; got \"" + type + "\"");
+  }
+  const Vec3 xyz = vec3(o.numbers("xyz", 3));
+  Mat3 R = Mat3::Identity();
+  if (type != "sphere" || o.has("rpy")) {
+    const auto r = o.has("rpy") ? o.numbers("rpy", 3) : std::vector<double>{0, 0, 0};
+    R = rpy(r[0] * to_rad, r[1] * to_rad, r[2] * to_rad);
+  }
+  s.local = Pose{R, xyz};
+  o.reject_unknown_keys();
+}
+
+GivenConfig read_config(JsonObject& c, const RobotModel& robot, double to_rad) {
+  GivenConfig g;
+  g.arm = c.numbers("arm", static_cast<std::size_t>(robot.arm_dofs));
+  g.hand = c.numbers("hand", static_cast<std::size_t>(kHandDofs));
+  g.q.resize(robot.dof_count);
+  for (int i = 0; i < robot.arm_dofs; ++i) g.q[i] = g.arm[static_cast<std::size_t>(i)] * to_rad;
+  for (int i = 0; i < kHandDofs; ++i) g.q[robot.arm_dofs + i] = g.hand[static_cast<std::size_t>(i)] * to_rad;
+  c.reject_unknown_keys();
+  return g;
+}
+
+void read_planner(JsonObject& p, ScenarioFile& s) {
+  PlannerParams& pp = s.params;
+  auto positive = [&](const std::string& key, double fallback) {
+    const double v = p.number_or(key, fallback);
+    if (!(v > 0.0)) p.fail(key, "a positive number");
+    return v;
+  };
+  auto positive_int = [&](const std::string& key, long fallback) {
+    const long v = p.integer_or(key, fallback);
+    if (v <= 0) p.fail(key, "a positive integer");
+    return v;
+  };
+  pp.delta = positive("delta", pp.delta);
+  pp.n_per_dim = static_cast<int>(positive_int("n_per_dim", pp.n_per_dim));
+  if (pp.n_per_dim % 2 != 0) p.fail("n_per_dim", "an even number (N/2 hand configurations at the start, N/2 at the goal)");
+  pp.rho = p.number_or("rho", pp.rho);
+  if (pp.rho < 0.0) p.fail("rho", "a non-negative radius");
+  pp.max_trials = static_cast<int>(positive_int("max_trials", pp.max_trials));
+  if (p.has("seed")) {
+    const long seed = p.integer("seed");
+    if (seed < 0) p.fail("seed", "a non-negative integer");
+    pp.seed = static_cast<std::uint64_t>(seed);
+    s.seed_given = true;
+  }
+  pp.max_nodes = static_cast<int>(p.integer_or("max_nodes", 0));
+  if (pp.max_nodes < 0) p.fail("max_nodes", "a non-negative node cap (0: the compiled capacity)");
+  pp.k_neighbors = static_cast<int>(positive_int("k_neighbors", pp.k_neighbors));
+  pp.edge_resolution = positive("edge_resolution", pp.edge_resolution);
+  const std::string mode = p.string_or("mode", pp.mode == EdgeMode::Lazy ? "lazy" : "paper");
+  if (mode == "lazy") {
+    pp.mode = EdgeMode::Lazy;
+  } else if (mode == "paper") {
+    pp.mode = EdgeMode::Paper;
+  } else {
+    p.fail("mode", "\"paper\" or \"lazy\"");
+  }
+  const std::string ordering = p.string_or("ordering", "projection");
+  if (ordering == "projection") {
+    pp.ordering = PmdOrdering::ByProjection;
+  } else if (ordering == "box_size") {
+    pp.ordering = PmdOrdering::ByBoxSize;
+  } else {
+    p.fail("ordering", "\"projection\" (the paper's |p·e_i| criterion) or \"box_size\"");
+  }
+  pp.smoothing = p.boolean_or("smoothing", pp.smoothing);
+  pp.smoothing_attempts = static_cast<int>(p.integer_or("smoothing_attempts", pp.smoothing_attempts));
+  pp.max_checks = p.integer_or("max_checks", 0);
+  p.reject_unknown_keys();
+}
+
+}  // namespace
+
+double angle_to_rad(const ScenarioFile& s) { return s.angle_unit == "deg" ? M_PI / 180.0 : 1.0; }
+
+ScenarioFile load_scenario(const std::string& path) {
+  ScenarioFile s;
+  s.path = path;
+  const nlohmann::json doc = read_json_file(path);
+  JsonObject top(doc, path, "");
+  const std::string format = top.string("format");
+  if (format != "handplan-scenario/1") top.fail("format", "\"handplan-scenario/1\", got \"" + format + "\"");
+  s.name = top.string("name");
+  s.robot_ref = top.string("robot");
+  s.angle_unit = top.string("angles");
+  if (s.angle_unit != "deg" && s.angle_unit != "rad") top.fail("angles", "\"deg\" or \"rad\"");
+  const double to_rad = angle_to_rad(s);
+  top.string_or("description", "");
+
+  const std::string robot_path = resolve_robot_path(s.robot_ref, dir_of(path));
+  if (robot_path.empty()) {
+    std::string dirs;
+    for (const auto& d : robot_search_dirs()) dirs += " " + d;
+    top.fail("robot", "a robot name found in" + dirs + ", or a path to a robot file; '" + s.robot_ref + "' is neither");
+  }
+  try {
+    s.robot = load_robot(robot_path, &s.robot_info);
+  } catch (const LoadError& e) {
+    throw LoadError(path + ": key 'robot': the robot file failed to load: " + e.what());
+  }
+
+  s.scene = std::make_unique<Scene>();
+  const auto& obstacles = top.at("obstacles");
+  if (!obstacles.is_array()) top.fail("obstacles", "an array of obstacle objects");
+  if (obstacles.size() > static_cast<std::size_t>(kMaxObstacles)) {
+    top.fail("obstacles", "at most " + std::to_string(kMaxObstacles) + " obstacles (kMaxObstacles)");
+  }
+  for (std::size_t i = 0; i < obstacles.size(); ++i) {
+    JsonObject o(obstacles[i], path, "obstacles[" + std::to_string(i) + "]");
+    read_obstacle(o, i, to_rad, s.scene->obstacles[i]);
+    s.scene->count = static_cast<int>(i + 1);
+  }
+
+  JsonObject start = top.object("start");
+  s.start = read_config(start, *s.robot, to_rad);
+  JsonObject goal = top.object("goal");
+  s.goal = read_config(goal, *s.robot, to_rad);
+  if (top.has("planner")) {
+    JsonObject planner = top.object("planner");
+    read_planner(planner, s);
+  }
+  top.reject_unknown_keys();
+  return s;
+}
+
+std::string range_violation(const ScenarioFile& s, const GivenConfig& c, const std::string& which) {
+  const RobotModel& r = *s.robot;
+  for (int i = 0; i < r.dof_count; ++i) {
+    const DofModel& d = r.dofs[static_cast<std::size_t>(i)];
+    const double q = c.q[i];
+    // A hair of slack for values written at the limit in degrees.
+    const double slack = 1e-9;
+    if (!(q >= d.lower - slack && q <= d.upper + slack)) {
+      const bool arm = i < r.arm_dofs;
+      const double f = 1.0 / angle_to_rad(s);
+      std::ostringstream m;
+      m << which << "." << (arm ? "arm" : "hand") << "[" << (arm ? i : i - r.arm_dofs) << "] ("
+        << d.name.c_str() << ") = " << q * f << " " << s.angle_unit << ": outside its range " << d.lower * f
+        << " .. " << d.upper * f << " " << s.angle_unit;
+      return m.str();
+    }
+  }
+  return std::string();
+}
+
+std::string pmd_map_violation(const ScenarioFile& s, const GivenConfig& c, const std::string& which) {
+  const RobotModel& r = *s.robot;
+  HandVector hand;
+  for (int i = 0; i < kHandDofs; ++i) {
+    hand[i] = normalize(r.dofs[static_cast<std::size_t>(r.arm_dofs + i)], c.q[r.arm_dofs + i]);
+  }
+  PmdVector glove;
+  int broken = -1;
+  const Status st = glove_from_hand(r.pmd, hand, glove, &broken);
+  if (st == Status::Ok) return std::string();
+  std::ostringstream m;
+  m << which << ".hand: the posture is not reachable by the PMD map (" << status_name(st) << ")";
+  if (broken >= 0) {
+    const DofModel& d = r.dofs[static_cast<std::size_t>(r.arm_dofs + broken)];
+    HandVector back;
+    hand_from_glove(r.pmd, glove, back);
+    const double f = 1.0 / angle_to_rad(s);
+    m << ": " << d.name.c_str() << " = " << c.q[r.arm_dofs + broken] * f << " " << s.angle_unit
+      << " but the map gives " << denormalize(d, back[broken]) * f << " " << s.angle_unit;
+    const int coord = r.pmd.coordinate[static_cast<std::size_t>(broken)];
+    if (coord < 0) {
+      m << " (the DOF is held at its map value)";
+    } else {
+      m << " (it shares glove coordinate " << coord << " with another DOF)";
+    }
+  }
+  return m.str();
+}
+
+}  // namespace handplan::io
