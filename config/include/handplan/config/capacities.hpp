@@ -21,4 +21,21 @@ inline constexpr int kNameLength = 32;         // names, NUL included
 // ---- scene --------------------------------------------------------------------
 inline constexpr int kMaxObstacles = 64;
 
+// ---- planner --------------------------------------------------------------------
+// Memory (x86-64; a DofVector is kMaxDofs doubles + its size, padded to 176 B):
+//   Roadmap<kRoadmapNodes, kRoadmapEdges>: 201 B per node (configuration,
+//   layer, tag, adjacency head, union-find parent and rank) + 32 B per edge
+//   = 1,871,904 B (1.8 MiB) at the defaults (checked in
+//   tests/planner/test_roadmap.cpp, written down in docs/ROADMAP.md).
+//   GraphSearch over it: 36 B per node (cost, parents, heap) = ~147 KB.
+//   A waypoint path: 176 B per waypoint = ~90 KB at kPathCapacity.
+// The paper's roadmaps had ~200 nodes; the defaults leave room for all H
+// dimensions of FIND PATH accumulated in one roadmap (sum of N = 8j samples
+// over j = 1..11 per arm layer) and for the full-space baselines. Smaller
+// targets instantiate the templates with smaller capacities.
+inline constexpr int kRoadmapNodes = 4096;    // roadmap nodes (run-time cap: planner.max_nodes)
+inline constexpr int kRoadmapEdges = 32768;   // roadmap edges (8 per node on average)
+inline constexpr int kPathCapacity = 512;     // waypoints (or node ids) of one path
+inline constexpr int kNearestCapacity = 32;   // neighbours one k-nearest query returns
+
 }  // namespace handplan
