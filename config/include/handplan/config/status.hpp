@@ -5,7 +5,13 @@
 namespace handplan {
 
 enum class Status : int {
-  Ok = 0,
+  Ok = 0,                     // done (a planner: solved)
+  // ---- outcomes that are not errors ------------------------------------------
+  NoPath = 1,                 // the planner ran to its end without a path
+  ArmPathBlocked = 2,         // the arm's line is blocked beyond rho for every hand sample
+  BudgetExhausted = 3,        // the check / iteration budget ran out
+  Cancelled = 4,              // the caller cancelled
+  InProgress = 5,             // an incremental call has more to do
   // ---- errors: bad input ----------------------------------------------------
   InvalidArgument = -1,       // null pointer, wrong size, NaN, ...
   OutOfRange = -2,            // a joint value outside its range
@@ -21,6 +27,11 @@ enum class Status : int {
 constexpr const char* status_name(Status s) noexcept {
   switch (s) {
     case Status::Ok: return "ok";
+    case Status::NoPath: return "no_path";
+    case Status::ArmPathBlocked: return "arm_path_blocked";
+    case Status::BudgetExhausted: return "budget_exhausted";
+    case Status::Cancelled: return "cancelled";
+    case Status::InProgress: return "in_progress";
     case Status::InvalidArgument: return "invalid_argument";
     case Status::OutOfRange: return "out_of_range";
     case Status::NotInPmdMap: return "not_in_pmd_map";

@@ -1,0 +1,53 @@
+// What a planner returns: status, the path in planning coordinates, counters
+// and diagnostics. Plain struct, fixed capacity.
+#pragma once
+
+#include <array>
+#include <cstdint>
+
+#include "handplan/config/capacities.hpp"
+#include "handplan/config/status.hpp"
+#include "handplan/planner/path.hpp"
+#include "handplan/planner/planning_space.hpp"
+
+namespace handplan {
+
+inline constexpr int kMaxLayers = 256;    // arm configurations θ_k along the line (k_max)
+inline constexpr int kMaxHandSet = 256;   // hand configurations in S (N = n_per_dim * j)
+
+// Diagnostics of one dimension j of FIND PATH (or of a whole baseline run).
+struct DimensionReport {
+  int j = 0;
+  std::int64_t samples = 0;                  // configurations drawn and checked
+  std::array<std::int64_t, kRejectionKinds> rejected{};  // by Rejection
+  Contact top_scene_pair;                    // the most frequent scene contact
+  std::int32_t top_scene_count = 0;
+  Contact top_self_pair;
+  std::int32_t top_self_count = 0;
+  int set_size = 0;                          // |S| reached (of N)
+  int nodes_added = 0;
+  int edges_added = 0;
+  int components = 0;                        // after this dimension
+  bool start_goal_connected = false;
+};
+
+struct PlanResult {
+  Status status = Status::InvalidArgument;
+  bool solved = false;
+  int dimension = 0;              // j that solved it (0: none / full-space planner)
+  int k_max = 0;                  // arm configurations on the line
+  int nodes = 0;
+  int edges = 0;
+  std::int64_t collision_checks = 0;
+  double path_length = 0.0;       // normalized joint units over arm + 13 hand DOF
+  bool box_grown = false;         // start or goal lay outside W^H: the box was grown
+  bool smoothed = false;
+  DefaultWaypointPath path;       // planning coordinates, start .. goal
+  int dims_tried = 0;
+  std::array<DimensionReport, kMaxPmdDims> per_dim{};
+  std::array<std::int32_t, kMaxLayers> nodes_per_layer{};
+  Contact blocked_contact;        // ArmPathBlocked: what blocks the arm
+  int blocked_layer = -1;
+};
+
+}  // namespace handplan

@@ -1,0 +1,87 @@
+// The planners' coordinates: the arm joints normalized over their ranges
+// ([0,1] each, chain order), then the hand's H PMD-model ("glove") coordinates
+// in normalized joint units. Straight lines here are straight lines in joint
+// space (the glove -> 13 DOF map is affine), so the local planner's segments
+// are the executed ones.
+#pragma once
+
+#include <array>
+#include <cstdint>
+
+#include "handplan/config/status.hpp"
+#include "handplan/geometry/collision_world.hpp"
+#include "handplan/geometry/robot_model.hpp"
+
+namespace handplan {
+
+class PlanningSpace {
+ public:
+  explicit PlanningSpace(const RobotModel* robot = nullptr) noexcept : robot_(robot) {}
+  void bind(const RobotModel* robot) noexcept { robot_ = robot; }
+  const RobotModel& robot() const noexcept { return *robot_; }
+
+  int arm_dims() const noexcept { return robot_->arm_dofs; }
+  int hand_dims() const noexcept { return robot_->pmd.dims; }
+  int dims() const noexcept { return arm_dims() + hand_dims(); }
+
+  // Planning coordinates -> joint values (rad, arm then 13 hand DOF). Returns
+  // false (q still filled) when a hand DOF leaves its joint range.
+  bool to_joints(const DofVector& x, DofVector& q) const noexcept;
+  // The 13 hand DOF, normalized, for planning coordinates x.
+  void hand_normalized(const DofVector& x, HandVector& hand) const noexcept;
+  // Joint values -> planning coordinates. OutOfRange / NotInPmdMap (with the
+  // offending DOF index in *bad_dof) / InvalidArgument for NaN or infinities.
+  Status from_joints(const DofVector& q, DofVector& x, int* bad_dof = nullptr) const noexcept;
+  // Length of the segment a-b in normalized joint units over the arm joints and
+  // the 13 hand DOF (DESIGN.md's path_length).
+  double joint_distance(const DofVector& a, const DofVector& b) const noexcept;
+
+ private:
+  const RobotModel* robot_;
+};
+
+// Why a configuration was rejected.
+enum class Rejection : std::uint8_t { None, JointRange, HandSelf, ArmSelf, Scene };
+inline constexpr int kRejectionKinds = 5;
+const char* rejection_name(Rejection r) noexcept;
+
+// Counts of rejections and the most frequent colliding pairs (per shape pair
+// for self, per shape x obstacle for the scene).
+struct RejectionStats {
+  std::array<std::int64_t, kRejectionKinds> by_reason{};
+  std::array<std::int32_t, kMaxRobotShapes * kMaxObstacles> scene_pairs{};
+  std::array<std::int32_t, kMaxRobotShapes * kMaxRobotShapes> self_pairs{};
+  void clear() noexcept { *this = RejectionStats{}; }
+  void note(Rejection why, const Contact& c) noexcept;
+  // The most frequent scene (or self) pair: a = robot shape, b = obstacle (or shape); count 0 if none.
+  Contact most_frequent(ContactKind kind, std::int32_t* count) const noexcept;
+};
+
+// Validity of planning configurations: joint ranges, then self-collision of
+// the hand (optionally answered from a cache by the caller), the arm, and the
+// scene. Counts every check.
+class ConfigChecker {
+ public:
+  Status init(const RobotModel* robot, const Scene* scene) noexcept;
+  Status set_scene(const Scene* scene) noexcept { return world_.set_scene(scene); }
+
+  // hand_self_known: -1 compute, 0 known colliding, 1 known free.
+  bool valid(const DofVector& x, Rejection* why = nullptr, Contact* contact = nullptr,
+             int hand_self_known = -1) noexcept;
+  // The hand alone (self-collision among hand shapes): arm-independent.
+  bool hand_self_valid(const DofVector& x, Contact* contact = nullptr) noexcept;
+
+  const PlanningSpace& space() const noexcept { return space_; }
+  CollisionWorld& world() noexcept { return world_; }
+  std::int64_t checks() const noexcept { return checks_; }
+  void reset_counters() noexcept { checks_ = 0; }
+
+ private:
+  PlanningSpace space_;
+  CollisionWorld world_;
+  FramePoses poses_;
+  DofVector q_;
+  std::int64_t checks_ = 0;
+};
+
+}  // namespace handplan

@@ -1,0 +1,145 @@
+#include "handplan/planner/planning_space.hpp"
+
+#include <cmath>
+
+namespace handplan {
+
+bool PlanningSpace::to_joints(const DofVector& x, DofVector& q) const noexcept {
+  const RobotModel& r = *robot_;
+  q.resize(r.dof_count);
+  for (int i = 0; i < r.arm_dofs; ++i) q[i] = denormalize(r.dofs[static_cast<std::size_t>(i)], x[i]);
+  HandVector hand;
+  hand_normalized(x, hand);
+  bool inside = true;
+  for (int d = 0; d < kHandDofs; ++d) {
+    // A hair of slack: start and goal postures on a joint limit map back there with rounding.
+    inside = inside && hand[d] >= -1e-12 && hand[d] <= 1.0 + 1e-12;
+    q[r.arm_dofs + d] = denormalize(r.dofs[static_cast<std::size_t>(r.arm_dofs + d)], hand[d]);
+  }
+  return inside;
+}
+
+void PlanningSpace::hand_normalized(const DofVector& x, HandVector& hand) const noexcept {
+  const int a = robot_->arm_dofs;
+  const PmdVector glove = x.segment(a, robot_->pmd.dims);
+  hand_from_glove(robot_->pmd, glove, hand);
+}
+
+Status PlanningSpace::from_joints(const DofVector& q, DofVector& x, int* bad_dof) const noexcept {
+  const RobotModel& r = *robot_;
+  if (bad_dof != nullptr) *bad_dof = -1;
+  if (q.size() != r.dof_count) return Status::InvalidArgument;
+  for (int i = 0; i < r.dof_count; ++i) {
+    if (!std::isfinite(q[i])) {
+      if (bad_dof != nullptr) *bad_dof = i;
+      return Status::InvalidArgument;
+    }
+    const DofModel& d = r.dofs[static_cast<std::size_t>(i)];
+    const double slack = 1e-9 * (d.upper - d.lower);
+    if (q[i] < d.lower - slack || q[i] > d.upper + slack) {
+      if (bad_dof != nullptr) *bad_dof = i;
+      return Status::OutOfRange;
+    }
+  }
+  x.resize(dims());
+  for (int i = 0; i < r.arm_dofs; ++i) x[i] = normalize(r.dofs[static_cast<std::size_t>(i)], q[i]);
+  HandVector hand;
+  for (int d = 0; d < kHandDofs; ++d) hand[d] = normalize(r.dofs[static_cast<std::size_t>(r.arm_dofs + d)], q[r.arm_dofs + d]);
+  PmdVector glove;
+  int broken = -1;
+  const Status st = glove_from_hand(r.pmd, hand, glove, &broken);
+  if (st != Status::Ok) {
+    if (bad_dof != nullptr) *bad_dof = broken >= 0 ? r.arm_dofs + broken : -1;
+    return st;
+  }
+  x.segment(r.arm_dofs, r.pmd.dims) = glove;
+  return Status::Ok;
+}
+
+double PlanningSpace::joint_distance(const DofVector& a, const DofVector& b) const noexcept {
+  const int n = robot_->arm_dofs;
+  double sum = (a.head(n) - b.head(n)).squaredNorm();
+  HandVector ha, hb;
+  hand_normalized(a, ha);
+  hand_normalized(b, hb);
+  sum += (ha - hb).squaredNorm();
+  return std::sqrt(sum);
+}
+
+const char* rejection_name(Rejection r) noexcept {
+  switch (r) {
+    case Rejection::None: return "none";
+    case Rejection::JointRange: return "joint_range";
+    case Rejection::HandSelf: return "hand_self_collision";
+    case Rejection::ArmSelf: return "arm_self_collision";
+    case Rejection::Scene: return "scene_collision";
+  }
+  return "unknown";
+}
+
+void RejectionStats::note(Rejection why, const Contact& c) noexcept {
+  by_reason[static_cast<std::size_t>(why)] += 1;
+  if (c.a < 0 || c.b < 0) return;
+  if (c.kind == ContactKind::Scene) {
+    scene_pairs[static_cast<std::size_t>(c.a * kMaxObstacles + c.b)] += 1;
+  } else if (c.kind == ContactKind::Self) {
+    self_pairs[static_cast<std::size_t>(c.a * kMaxRobotShapes + c.b)] += 1;
+  }
+}
+
+Contact RejectionStats::most_frequent(ContactKind kind, std::int32_t* count) const noexcept {
+  Contact best;
+  std::int32_t best_count = 0;
+  if (kind == ContactKind::Scene) {
+    for (std::size_t i = 0; i < scene_pairs.size(); ++i) {
+      if (scene_pairs[i] > best_count) {
+        best_count = scene_pairs[i];
+        best = Contact{ContactKind::Scene, static_cast<int>(i / kMaxObstacles), static_cast<int>(i % kMaxObstacles)};
+      }
+    }
+  } else if (kind == ContactKind::Self) {
+    for (std::size_t i = 0; i < self_pairs.size(); ++i) {
+      if (self_pairs[i] > best_count) {
+        best_count = self_pairs[i];
+        best = Contact{ContactKind::Self, static_cast<int>(i / kMaxRobotShapes), static_cast<int>(i % kMaxRobotShapes)};
+      }
+    }
+  }
+  if (count != nullptr) *count = best_count;
+  return best;
+}
+
+Status ConfigChecker::init(const RobotModel* robot, const Scene* scene) noexcept {
+  if (robot == nullptr || scene == nullptr) return Status::InvalidArgument;
+  space_.bind(robot);
+  checks_ = 0;
+  return world_.init(robot, scene);
+}
+
+bool ConfigChecker::hand_self_valid(const DofVector& x, Contact* contact) noexcept {
+  space_.to_joints(x, q_);
+  forward_kinematics(space_.robot(), q_, poses_);
+  return world_.hand_self_free(poses_, contact);
+}
+
+bool ConfigChecker::valid(const DofVector& x, Rejection* why, Contact* contact, int hand_self_known) noexcept {
+  ++checks_;
+  Contact local;
+  Contact* c = contact != nullptr ? contact : &local;
+  *c = Contact{};
+  auto reject = [&](Rejection r) {
+    if (why != nullptr) *why = r;
+    return false;
+  };
+  if (!space_.to_joints(x, q_)) return reject(Rejection::JointRange);
+  forward_kinematics(space_.robot(), q_, poses_);
+  ++world_.checks;
+  if (hand_self_known == 0) return reject(Rejection::HandSelf);
+  if (hand_self_known < 0 && !world_.hand_self_free(poses_, c)) return reject(Rejection::HandSelf);
+  if (!world_.arm_self_free(poses_, c)) return reject(Rejection::ArmSelf);
+  if (!world_.scene_free(poses_, c)) return reject(Rejection::Scene);
+  if (why != nullptr) *why = Rejection::None;
+  return true;
+}
+
+}  // namespace handplan

@@ -1,0 +1,40 @@
+// The shared front door and back end of the planners.
+#include <cmath>
+
+#include "handplan/planner/query.hpp"
+#include "handplan/planner/smoothing.hpp"
+
+namespace handplan {
+
+Status prepare_query(ConfigChecker& checker, const PlanRequest& request, DofVector& x_start, DofVector& x_goal,
+                     int* bad_dof, Contact* contact) noexcept {
+  const PlanningSpace& space = checker.space();
+  Status st = space.from_joints(request.start, x_start, bad_dof);
+  if (st != Status::Ok) return st;
+  st = space.from_joints(request.goal, x_goal, bad_dof);
+  if (st != Status::Ok) return st;
+  if (!checker.valid(x_start, nullptr, contact)) return Status::StartInCollision;
+  if (!checker.valid(x_goal, nullptr, contact)) return Status::GoalInCollision;
+  return Status::Ok;
+}
+
+namespace {
+struct JointMetric {
+  const PlanningSpace* space;
+  double operator()(const DofVector& a, const DofVector& b) const noexcept { return space->joint_distance(a, b); }
+};
+}  // namespace
+
+void finish_path(ConfigChecker& checker, const PlannerParams& params, Rng& rng, PlanResult& result) noexcept {
+  if (params.smoothing && result.path.size() > 2) {
+    LocalPlanner<CheckerValidity> local(CheckerValidity{&checker}, params.edge_resolution);
+    ShortcutOptions options;
+    options.max_attempts = params.smoothing_attempts;
+    const ShortcutResult sr = shortcut_path(result.path, local, rng, options);
+    result.smoothed = sr.status == Status::Ok && sr.shortcuts > 0;
+  }
+  const JointMetric metric{&checker.space()};
+  result.path_length = path_length(result.path, metric);
+}
+
+}  // namespace handplan
