@@ -11,7 +11,9 @@
 
 #include "alloc_counter.hpp"
 #include "graph_reference.hpp"
+#include "handplan/planner/path.hpp"
 #include "handplan/planner/roadmap.hpp"
+#include "handplan/planner/search.hpp"
 #include "test_support.hpp"
 
 using namespace handplan;
@@ -258,7 +260,7 @@ TEST_CASE("roadmap operations allocate nothing") {
   CHECK(components >= 1);
 }
 
-TEST_CASE("memory footprint of the default roadmap") {
+TEST_CASE("memory footprint of the default roadmap, search workspace and paths") {
   // Documented in docs/ROADMAP.md; the payload is the node and edge buffers.
   const std::size_t per_node = sizeof(RoadmapNode) + sizeof(EdgeId) + sizeof(NodeId) + sizeof(std::uint8_t);
   const std::size_t payload = static_cast<std::size_t>(kRoadmapNodes) * per_node +
@@ -269,4 +271,14 @@ TEST_CASE("memory footprint of the default roadmap") {
   CHECK(sizeof(DefaultRoadmap) >= payload);
   CHECK(sizeof(DefaultRoadmap) <= payload + 64);  // only counters and alignment on top
   CHECK(sizeof(RoadmapEdge) <= 32);
+
+  // Search workspace: cost, parent, edge in, heap entry and heap slot per node.
+  const std::size_t search_payload = static_cast<std::size_t>(kRoadmapNodes) *
+      (sizeof(double) + sizeof(NodeId) + sizeof(EdgeId) + sizeof(IndexedMinHeap<1>::Entry) + sizeof(std::int32_t));
+  MESSAGE("sizeof(DefaultGraphSearch) = " << sizeof(DefaultGraphSearch) << ", sizeof(DefaultNodePath) = "
+                                          << sizeof(DefaultNodePath) << ", sizeof(DefaultWaypointPath) = "
+                                          << sizeof(DefaultWaypointPath) << " bytes");
+  CHECK(sizeof(DefaultGraphSearch) >= search_payload);
+  CHECK(sizeof(DefaultGraphSearch) <= search_payload + 64);
+  CHECK(sizeof(DefaultWaypointPath) <= static_cast<std::size_t>(kPathCapacity) * sizeof(DofVector) + 64);
 }

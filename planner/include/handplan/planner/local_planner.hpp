@@ -20,6 +20,7 @@
 // Longer arms (the TX90) want a finer resolution.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 
 #include "handplan/geometry/types.hpp"

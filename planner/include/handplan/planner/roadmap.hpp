@@ -23,6 +23,7 @@
 #include <cmath>
 #include <cstdint>
 
+#include "handplan/config/capacities.hpp"
 #include "handplan/config/status.hpp"
 #include "handplan/geometry/types.hpp"
 #include "handplan/planner/metric.hpp"
