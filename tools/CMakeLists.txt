@@ -17,13 +17,22 @@ handplan_strict_warnings(handplan_io)
 file(GLOB _cli_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 add_executable(handplan ${_cli_srcs})
 target_link_libraries(handplan PRIVATE handplan_io CLI11::CLI11)
-target_compile_definitions(handplan PRIVATE HANDPLAN_CLI_VERSION="${PROJECT_VERSION}")
+target_compile_definitions(handplan PRIVATE HANDPLAN_CLI_VERSION="${PROJECT_VERSION}" HANDPLAN_CLI_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
 handplan_strict_warnings(handplan)
 install(TARGETS handplan RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 # One executable per file in tools/fit/ (fitting tools).
 file(GLOB _fit_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fit/*.cpp)
 foreach(_src ${_fit_srcs})
+  get_filename_component(_name ${_src} NAME_WE)
+  add_executable(${_name} ${_src})
+  target_link_libraries(${_name} PRIVATE handplan_io CLI11::CLI11)
+  handplan_strict_warnings(${_name})
+endforeach()
+
+# Developer tools: one executable per file in tools/dev/.
+file(GLOB _dev_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/dev/*.cpp)
+foreach(_src ${_dev_srcs})
   get_filename_component(_name ${_src} NAME_WE)
   add_executable(${_name} ${_src})
   target_link_libraries(${_name} PRIVATE handplan_io CLI11::CLI11)

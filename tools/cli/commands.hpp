@@ -13,6 +13,9 @@ inline constexpr int kExitBadInput = 2;
 inline constexpr int kExitCapacity = 3;
 
 void add_check_command(CLI::App& app);
+void add_plan_command(CLI::App& app);
+void add_validate_command(CLI::App& app);
+void add_bench_command(CLI::App& app);
 
 void set_exit_code(int code);
 int exit_code();

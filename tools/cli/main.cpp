@@ -11,6 +11,9 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.set_version_flag("--version", std::string(HANDPLAN_CLI_VERSION));
   handplan::cli::add_check_command(app);
+  handplan::cli::add_plan_command(app);
+  handplan::cli::add_bench_command(app);
+  handplan::cli::add_validate_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -280,6 +280,7 @@ std::unique_ptr<RobotModel> load_robot(const std::string& path, RobotInfo* info_
       if (p >= 0) allow(i, p, top, "allowed_collisions");
     }
   }
+  top.string_or("extra_allowed_collisions_rationale", "");
   if (const auto* extra = top.find("extra_allowed_collisions")) {
     if (!extra->is_array()) top.fail("extra_allowed_collisions", "an array of [frame, frame] pairs");
     for (std::size_t i = 0; i < extra->size(); ++i) {

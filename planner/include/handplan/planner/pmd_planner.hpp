@@ -1,0 +1,448 @@
+// FIND PATH (the paper's Section III-A) with HAND MOTION (III-B): a PRM whose
+// arm configurations lie on the straight line start -> goal (spacing below Δ)
+// and whose hand configurations come from the j-dimensional PMD subspace SC^j,
+// j = 1 .. H, one roadmap across all j. Allocation-free after construction;
+// the object is large (the roadmap): make it static or allocate it once.
+// See docs/PLANNER.md for the decisions where the paper is vague.
+#pragma once
+
+#include <atomic>
+#include <cmath>
+
+#include "handplan/config/capacities.hpp"
+#include "handplan/planner/hand_motion.hpp"
+#include "handplan/planner/local_planner.hpp"
+#include "handplan/planner/nearest.hpp"
+#include "handplan/planner/params.hpp"
+#include "handplan/planner/plan_result.hpp"
+#include "handplan/planner/planning_space.hpp"
+#include "handplan/planner/query.hpp"
+#include "handplan/planner/rng.hpp"
+#include "handplan/planner/roadmap.hpp"
+#include "handplan/planner/search.hpp"
+#include "handplan/planner/smoothing.hpp"
+
+namespace handplan {
+
+template <int MaxNodes = kRoadmapNodes, int MaxEdges = kRoadmapEdges>
+class PmdPlanner {
+ public:
+  using Map = Roadmap<MaxNodes, MaxEdges>;
+
+  Status init(const RobotModel* robot, const Scene* scene) noexcept {
+    phase_ = Phase::Idle;
+    return checker_.init(robot, scene);
+  }
+  Status set_scene(const Scene* scene) noexcept { return checker_.set_scene(scene); }
+  ConfigChecker& checker() noexcept { return checker_; }
+  const Map& roadmap() const noexcept { return map_; }
+  const HandMotion& hand_motion() const noexcept { return hand_motion_; }
+
+  // The whole query at once: begin() then step() until it is done.
+  Status plan(const PlanRequest& request, PlanResult& result) noexcept {
+    Status st = begin(request, result);
+    while (st == Status::InProgress) st = step(result, 0);
+    return st;
+  }
+
+  // Incremental planning (a controller spreads a query over its cycles):
+  // begin() checks the query and sets up; each step() works until about
+  // `check_budget` collision checks more have been spent (0: no limit) and
+  // returns InProgress, or the final status (Ok = solved). One unit of work —
+  // a sample, a node's connections, a search — is never split, so a step may
+  // overrun its budget by one unit (at most k_neighbors edges in paper mode).
+  Status begin(const PlanRequest& request, PlanResult& result) noexcept;
+  Status step(PlanResult& result, std::int64_t check_budget) noexcept;
+  bool in_progress() const noexcept { return phase_ != Phase::Idle && phase_ != Phase::Done; }
+
+ private:
+  enum class Phase : std::uint8_t { Idle, BuildSet, Layers, Connect, Search, Done };
+
+  struct SetEntry {
+    PmdVector glove;
+    std::int8_t hand_self = -1;  // cached self-collision verdict of this hand: -1 unknown, 0 colliding, 1 free
+  };
+
+  bool cancelled() const noexcept { return req_.cancel != nullptr && req_.cancel->load(std::memory_order_relaxed); }
+  bool over_total_budget() const noexcept {
+    return req_.params.max_checks > 0 && checker_.checks() >= req_.params.max_checks;
+  }
+  void compose(const DofVector& arm, const PmdVector& glove, DofVector& x) const noexcept {
+    const int a = checker_.space().arm_dims();
+    x.resize(a + glove.size());
+    x.head(a) = arm.head(a);
+    x.segment(a, glove.size()) = glove;
+  }
+  // HAND MOTION steps 5-7: s uniform in [0,1)^j -> e = SC^j (2s - 1) + e_mid^j -> glove.
+  // A hand outside its joint ranges is left to the checker (counted as joint_range).
+  void draw_hand(int j, PmdVector& glove) noexcept {
+    PmdVector s(j), e;
+    for (int i = 0; i < j; ++i) s[i] = rng_.uniform();
+    hand_motion_point(hand_motion_, j, s, e);
+    hand_motion_glove_of(hand_motion_, e, glove);
+  }
+  void draw_arm_near(const DofVector& center, double rho, DofVector& arm) noexcept;
+  bool check(const DofVector& x, DimensionReport& rep, int hand_self_known, Contact* contact_out) noexcept;
+  Status finish(PlanResult& result, Status st) noexcept;
+  void start_dimension(PlanResult& result) noexcept;
+  // One unit of each phase.
+  Status build_set_unit(PlanResult& result) noexcept;
+  Status layer_unit(PlanResult& result) noexcept;
+  Status connect_unit(PlanResult& result) noexcept;
+  Status search_unit(PlanResult& result) noexcept;
+
+  ConfigChecker checker_;
+  HandMotion hand_motion_;
+  Map map_;
+  GraphSearch<MaxNodes> search_;
+  Rng rng_;
+  std::array<DofVector, kMaxLayers> layers_{};
+  std::array<SetEntry, kMaxHandSet> set_{};
+  RejectionStats rejections_;
+  DefaultNodePath node_path_;
+
+  // ---- the state of the query in progress ----
+  PlanRequest req_;
+  Phase phase_ = Phase::Idle;
+  NodeId start_node_ = kNoNode, goal_node_ = kNoNode;
+  int k_max_ = 0;
+  int j_ = 0;                 // current dimension
+  int set_size_ = 0;
+  int set_side_ = 0, set_found_ = 0, set_tries_ = 0;   // BuildSet
+  int layer_k_ = 0, layer_s_ = 0, layer_trial_ = -1;    // Layers: trial -1 = the S sample itself
+  int layer_nodes_ = 0;
+  bool layer_arm_blocked_ = true;
+  Contact layer_arm_contact_;
+  NodeId first_new_ = 0, connect_next_ = 0;            // Connect
+};
+
+// ---- implementation ---------------------------------------------------------------
+
+template <int MaxNodes, int MaxEdges>
+void PmdPlanner<MaxNodes, MaxEdges>::draw_arm_near(const DofVector& center, double rho, DofVector& arm) noexcept {
+  const int n = checker_.space().arm_dims();
+  arm = center;
+  if (rho <= 0.0 || n == 0) return;
+  for (int attempt = 0; attempt < 16; ++attempt) {
+    // Uniform in the n-ball: a direction by rejection from the cube, radius rho * u^(1/n).
+    DofVector dir(n);
+    double norm_sq = 0.0;
+    do {
+      for (int i = 0; i < n; ++i) dir[i] = rng_.uniform(-1.0, 1.0);
+      norm_sq = dir.squaredNorm();
+    } while (norm_sq > 1.0 || norm_sq < 1e-12);
+    const double radius = rho * std::pow(rng_.uniform(), 1.0 / n);
+    bool inside = true;
+    for (int i = 0; i < n; ++i) {
+      arm[i] = center[i] + radius * dir[i] / std::sqrt(norm_sq);
+      inside = inside && arm[i] >= 0.0 && arm[i] <= 1.0;
+    }
+    if (inside) return;
+  }
+  arm = center;  // the centre is on the line, inside the box
+}
+
+template <int MaxNodes, int MaxEdges>
+bool PmdPlanner<MaxNodes, MaxEdges>::check(const DofVector& x, DimensionReport& rep, int hand_self_known,
+                                           Contact* contact_out) noexcept {
+  Rejection why = Rejection::None;
+  Contact contact;
+  ++rep.samples;
+  const bool ok = checker_.valid(x, &why, &contact, hand_self_known);
+  if (!ok) {
+    rep.rejected[static_cast<std::size_t>(why)] += 1;
+    rejections_.note(why, contact);
+  }
+  if (contact_out != nullptr) *contact_out = contact;
+  return ok;
+}
+
+template <int MaxNodes, int MaxEdges>
+Status PmdPlanner<MaxNodes, MaxEdges>::begin(const PlanRequest& request, PlanResult& result) noexcept {
+  result = PlanResult{};
+  phase_ = Phase::Idle;
+  req_ = request;
+  const PlannerParams& p = req_.params;
+  if (!(p.delta > 0.0) || p.n_per_dim <= 0 || p.n_per_dim % 2 != 0 || p.max_trials <= 0 || p.rho < 0.0 ||
+      p.k_neighbors <= 0 || p.k_neighbors >= kNearestCapacity || !(p.edge_resolution > 0.0)) {
+    return result.status = Status::InvalidArgument;
+  }
+  checker_.reset_counters();
+  rejections_.clear();
+  rng_.reseed(p.seed);
+  map_.clear();
+  if (p.max_nodes > 0 && map_.set_max_nodes(p.max_nodes) != Status::Ok) return result.status = Status::InvalidArgument;
+
+  DofVector x_start, x_goal;
+  int bad = -1;
+  Contact contact;
+  Status st = prepare_query(checker_, req_, x_start, x_goal, &bad, &contact);
+  if (st != Status::Ok) return result.status = st;
+
+  const PlanningSpace& space = checker_.space();
+  const int a = space.arm_dims();
+  const int h = space.hand_dims();
+  HandMotionOptions hm_options;
+  hm_options.ordering = p.ordering;
+  st = prepare_hand_motion(space.robot().pmd, x_start.segment(a, h), x_goal.segment(a, h), hm_options, hand_motion_);
+  if (st != Status::Ok) return result.status = st;
+  result.box_grown = hand_motion_.box_grown;
+
+  // FIND PATH step 1: arm configurations on the line, spacing strictly below Δ, both ends included.
+  const DofVector arm_start = x_start.head(a);
+  const DofVector arm_goal = x_goal.head(a);
+  const double k_real = std::floor((arm_goal - arm_start).norm() / p.delta) + 2.0;
+  if (k_real > kMaxLayers) return result.status = Status::CapacityExhausted;
+  k_max_ = static_cast<int>(k_real);
+  result.k_max = k_max_;
+  for (int k = 0; k < k_max_; ++k) {
+    layers_[static_cast<std::size_t>(k)] = arm_start + (arm_goal - arm_start) * (static_cast<double>(k) / (k_max_ - 1));
+  }
+  // Start and goal are nodes, in the first and the last layer.
+  if (map_.add_node(x_start, 0, 0, &start_node_) != Status::Ok ||
+      map_.add_node(x_goal, k_max_ - 1, 0, &goal_node_) != Status::Ok) {
+    return result.status = Status::CapacityExhausted;
+  }
+  j_ = 1;
+  start_dimension(result);
+  return result.status = Status::InProgress;
+}
+
+template <int MaxNodes, int MaxEdges>
+void PmdPlanner<MaxNodes, MaxEdges>::start_dimension(PlanResult& result) noexcept {
+  result.dims_tried = j_;
+  result.per_dim[static_cast<std::size_t>(j_ - 1)].j = j_;
+  set_size_ = 0;
+  set_side_ = 0;
+  set_found_ = 0;
+  set_tries_ = 0;
+  phase_ = Phase::BuildSet;
+}
+
+template <int MaxNodes, int MaxEdges>
+Status PmdPlanner<MaxNodes, MaxEdges>::step(PlanResult& result, std::int64_t check_budget) noexcept {
+  if (phase_ == Phase::Idle || phase_ == Phase::Done) return result.status;
+  const std::int64_t stop_at = check_budget > 0 ? checker_.checks() + check_budget : -1;
+  while (phase_ != Phase::Done) {
+    if (cancelled()) return finish(result, Status::Cancelled);
+    if (over_total_budget()) return finish(result, Status::BudgetExhausted);
+    if (stop_at >= 0 && checker_.checks() >= stop_at) return result.status = Status::InProgress;
+    Status st = Status::Ok;
+    switch (phase_) {
+      case Phase::BuildSet: st = build_set_unit(result); break;
+      case Phase::Layers: st = layer_unit(result); break;
+      case Phase::Connect: st = connect_unit(result); break;
+      case Phase::Search: st = search_unit(result); break;
+      case Phase::Idle:
+      case Phase::Done: break;
+    }
+    if (st != Status::Ok) return finish(result, st);
+  }
+  return finish(result, Status::Ok);  // solved, or every dimension tried
+}
+
+// FIND PATH 2a: S, N = n_per_dim * j hand configurations of SC^j, half collision-free
+// with the arm at the start, half at the goal; at most T * N/2 tries per half.
+template <int MaxNodes, int MaxEdges>
+Status PmdPlanner<MaxNodes, MaxEdges>::build_set_unit(PlanResult& result) noexcept {
+  const PlannerParams& p = req_.params;
+  DimensionReport& rep = result.per_dim[static_cast<std::size_t>(j_ - 1)];
+  const int half = p.n_per_dim * j_ / 2;
+  if (2 * half > kMaxHandSet) return Status::CapacityExhausted;
+  if (set_found_ >= half || set_tries_ >= p.max_trials * half) {
+    if (++set_side_ == 2) {
+      rep.set_size = set_size_;
+      layer_k_ = 0;
+      layer_s_ = 0;
+      layer_trial_ = -1;
+      layer_nodes_ = 0;
+      layer_arm_blocked_ = true;
+      first_new_ = map_.node_count();
+      phase_ = Phase::Layers;
+    }
+    set_found_ = 0;
+    set_tries_ = 0;
+    return Status::Ok;
+  }
+  ++set_tries_;
+  const DofVector& arm = layers_[static_cast<std::size_t>(set_side_ == 0 ? 0 : k_max_ - 1)];
+  SetEntry e;
+  draw_hand(j_, e.glove);
+  DofVector x;
+  compose(arm, e.glove, x);
+  if (check(x, rep, -1, nullptr)) {
+    e.hand_self = 1;
+    set_[static_cast<std::size_t>(set_size_++)] = e;
+    ++set_found_;
+  }
+  return Status::Ok;
+}
+
+// FIND PATH 2b: with the arm at θ_k, each hand of S; where it collides, a random
+// hand of SC^j with an arm within ρ of θ_k, up to T trials. One check per unit.
+template <int MaxNodes, int MaxEdges>
+Status PmdPlanner<MaxNodes, MaxEdges>::layer_unit(PlanResult& result) noexcept {
+  const PlannerParams& p = req_.params;
+  DimensionReport& rep = result.per_dim[static_cast<std::size_t>(j_ - 1)];
+  if (layer_k_ >= k_max_) {
+    connect_next_ = first_new_;
+    phase_ = Phase::Connect;
+    return Status::Ok;
+  }
+  auto next_sample = [&]() {
+    layer_trial_ = -1;
+    if (++layer_s_ < set_size_) return;
+    // The layer is done. Fail fast when the arm itself hit the scene in every trial.
+    const bool inner = layer_k_ != 0 && layer_k_ != k_max_ - 1;
+    if (layer_nodes_ == 0 && layer_arm_blocked_ && set_size_ > 0 && inner) {
+      result.blocked_contact = layer_arm_contact_;
+      result.blocked_layer = layer_k_;
+      phase_ = Phase::Done;
+      return;
+    }
+    ++layer_k_;
+    layer_s_ = 0;
+    layer_nodes_ = 0;
+    layer_arm_blocked_ = true;
+  };
+  if (set_size_ == 0) {
+    layer_k_ = k_max_;
+    return Status::Ok;
+  }
+  const DofVector& arm = layers_[static_cast<std::size_t>(layer_k_)];
+  SetEntry& entry = set_[static_cast<std::size_t>(layer_s_)];
+  DofVector x;
+  Contact c;
+  bool ok = false;
+  if (layer_trial_ < 0) {
+    compose(arm, entry.glove, x);
+    ok = check(x, rep, entry.hand_self, &c);
+    const RobotModel& robot = checker_.space().robot();
+    if (!ok && c.kind == ContactKind::Self && robot.shapes[static_cast<std::size_t>(c.a)].hand &&
+        robot.shapes[static_cast<std::size_t>(c.b)].hand) {
+      entry.hand_self = 0;  // cache: this hand collides with itself whatever the arm does
+    }
+    if (ok) layer_arm_blocked_ = false;
+  } else {
+    DofVector arm_near;
+    draw_arm_near(arm, p.rho, arm_near);
+    PmdVector glove;
+    draw_hand(j_, glove);
+    compose(arm_near, glove, x);
+    ok = check(x, rep, -1, &c);
+    if (!ok) {
+      const bool arm_shape = c.kind == ContactKind::Scene &&
+                             !checker_.space().robot().shapes[static_cast<std::size_t>(c.a)].hand;
+      layer_arm_blocked_ = layer_arm_blocked_ && arm_shape;
+      if (arm_shape) layer_arm_contact_ = c;
+    } else {
+      layer_arm_blocked_ = false;
+    }
+  }
+  if (ok) {
+    if (map_.add_node(x, layer_k_, j_) != Status::Ok) return Status::CapacityExhausted;
+    ++layer_nodes_;
+    ++rep.nodes_added;
+    result.nodes_per_layer[static_cast<std::size_t>(layer_k_)] += 1;
+    next_sample();
+  } else if (++layer_trial_ >= p.max_trials) {
+    next_sample();
+  }
+  if (phase_ == Phase::Done) return Status::ArmPathBlocked;
+  return Status::Ok;
+}
+
+// FIND PATH 2c: each new node to its nearest (at most K) in layers k-1, k, k+1.
+template <int MaxNodes, int MaxEdges>
+Status PmdPlanner<MaxNodes, MaxEdges>::connect_unit(PlanResult& result) noexcept {
+  const PlannerParams& p = req_.params;
+  DimensionReport& rep = result.per_dim[static_cast<std::size_t>(j_ - 1)];
+  if (connect_next_ >= map_.node_count()) {
+    rep.components = map_.component_count();
+    rep.top_scene_pair = rejections_.most_frequent(ContactKind::Scene, &rep.top_scene_count);
+    rep.top_self_pair = rejections_.most_frequent(ContactKind::Self, &rep.top_self_count);
+    rejections_.clear();
+    phase_ = Phase::Search;
+    return Status::Ok;
+  }
+  const NodeId n = connect_next_++;
+  LocalPlanner<CheckerValidity> local(CheckerValidity{&checker_}, p.edge_resolution);
+  const std::size_t k = static_cast<std::size_t>(p.k_neighbors);
+  NeighborList<static_cast<std::size_t>(kNearestCapacity)> near;
+  const std::int32_t layer = map_.layer(n);
+  const LayerWindow<Map> window{&map_, layer - 1, layer + 1};
+  const Status st = k_nearest(map_, map_.config(n), k + 1, near, window);
+  if (st != Status::Ok) return st;
+  std::size_t linked = 0;
+  for (const Neighbor& nb : near) {
+    if (nb.id == n || linked == k) continue;
+    ++linked;
+    if (map_.find_edge(n, nb.id) != kNoEdge) continue;
+    EdgeState state = EdgeState::Unchecked;
+    if (p.mode == EdgeMode::Paper) {
+      // The straight-line local planner; both ends are nodes, known valid.
+      if (!local.check_segment(map_.config(n), map_.config(nb.id), false)) continue;
+      state = EdgeState::Valid;
+    }
+    const Status added = map_.connect(n, nb.id, state);
+    if (added != Status::Ok) return added;
+    ++rep.edges_added;
+  }
+  return Status::Ok;
+}
+
+// FIND PATH 2d: search; on failure go on with j + 1 (one roadmap across all j).
+template <int MaxNodes, int MaxEdges>
+Status PmdPlanner<MaxNodes, MaxEdges>::search_unit(PlanResult& result) noexcept {
+  const PlannerParams& p = req_.params;
+  DimensionReport& rep = result.per_dim[static_cast<std::size_t>(j_ - 1)];
+  bool found = false;
+  if (map_.same_component(start_node_, goal_node_)) {
+    rep.start_goal_connected = true;
+    SearchResult sr;
+    if (p.mode == EdgeMode::Lazy) {
+      LocalPlanner<CheckerValidity> local(CheckerValidity{&checker_}, p.edge_resolution);
+      sr = search_.lazy_astar(map_, start_node_, goal_node_, node_path_,
+                              [&](const DofVector& from, const DofVector& to) noexcept {
+                                return local.check_segment(from, to, false);
+                              });
+    } else {
+      sr = search_.astar(map_, start_node_, goal_node_, node_path_);
+    }
+    if (sr.status != Status::Ok) return sr.status;
+    found = sr.found;
+  }
+  if (found) {
+    const Status st = waypoints_from_nodes(map_, node_path_, result.path);
+    if (st != Status::Ok) return st;
+    result.solved = true;
+    result.dimension = j_;
+    phase_ = Phase::Done;
+    return Status::Ok;
+  }
+  if (j_ >= checker_.space().hand_dims()) {
+    phase_ = Phase::Done;
+    return Status::Ok;
+  }
+  ++j_;
+  start_dimension(result);
+  return Status::Ok;
+}
+
+template <int MaxNodes, int MaxEdges>
+Status PmdPlanner<MaxNodes, MaxEdges>::finish(PlanResult& result, Status st) noexcept {
+  phase_ = Phase::Done;
+  result.nodes = map_.node_count();
+  result.edges = map_.edge_count();
+  if (st == Status::Ok && result.solved) {
+    finish_path(checker_, req_.params, rng_, result);
+    result.status = Status::Ok;
+  } else {
+    result.solved = false;
+    result.status = st == Status::Ok ? Status::NoPath : st;
+  }
+  result.collision_checks = checker_.checks();
+  return result.status;
+}
+
+}  // namespace handplan

@@ -1,0 +1,136 @@
+// handplan bench [SCENARIO...] [--planners pmd,prm,rrtc] [--modes lazy] [--runs N] [--json]
+// Runs seeds 1..N per scenario, planner and mode in this one process.
+#include <algorithm>
+#include <cmath>
+#include <iomanip>
+#include <iostream>
+#include <memory>
+
+#include "commands.hpp"
+#include "run_planner.hpp"
+
+namespace handplan::cli {
+namespace {
+
+struct BenchOptions {
+  std::vector<std::string> scenarios;
+  std::vector<std::string> planners{"pmd", "prm", "rrtc"};
+  std::vector<std::string> modes{"lazy"};
+  int runs = 20;
+  bool json = false;
+};
+
+double quantile(std::vector<double> v, double q) {
+  if (v.empty()) return std::nan("");
+  std::sort(v.begin(), v.end());
+  const double pos = q * static_cast<double>(v.size() - 1);
+  const auto lo = static_cast<std::size_t>(std::floor(pos));
+  const auto hi = std::min(lo + 1, v.size() - 1);
+  return v[lo] + (pos - static_cast<double>(lo)) * (v[hi] - v[lo]);
+}
+
+std::string stem(const std::string& path) {
+  std::string base = path.substr(path.rfind('/') == std::string::npos ? 0 : path.rfind('/') + 1);
+  if (base.size() > 5 && base.compare(base.size() - 5, 5, ".json") == 0) base.resize(base.size() - 5);
+  return base;
+}
+
+// The paper's reported figures (Section IV, a 3.0 GHz PC of 2009), for context only.
+const char* paper_time(const std::string& scenario) {
+  if (scenario == "iros09-scenario1") return "3.2 s";
+  if (scenario == "iros09-scenario2") return "6.5 s";
+  return "-";
+}
+
+int run_bench(BenchOptions opt) {
+  if (opt.scenarios.empty()) {
+    opt.scenarios = {std::string(HANDPLAN_CLI_CONFIG_DIR) + "/scenarios/iros09-scenario1.json",
+                     std::string(HANDPLAN_CLI_CONFIG_DIR) + "/scenarios/iros09-scenario2.json"};
+  }
+  nlohmann::json rows = nlohmann::json::array();
+  if (!opt.json) {
+    std::cout << std::left << std::setw(20) << "scenario" << std::setw(6) << "plan" << std::setw(6) << "mode"
+              << std::right << std::setw(6) << "runs" << std::setw(8) << "success" << std::setw(12) << "median ms"
+              << std::setw(12) << "p95 ms" << std::setw(8) << "nodes" << std::setw(10) << "checks" << std::setw(9)
+              << "length" << std::setw(8) << "j" << "  paper\n";
+  }
+  for (const auto& file : opt.scenarios) {
+    io::ScenarioFile s;
+    try {
+      s = io::load_scenario(file);
+    } catch (const io::LoadError& e) {
+      std::cerr << "handplan bench: " << e.what() << "\n";
+      return kExitBadInput;
+    }
+    for (const auto& planner : opt.planners) {
+      if (!io::known_planner(planner)) {
+        std::cerr << "handplan bench: --planners: expected names from " << io::planner_names() << ", got '" << planner << "'\n";
+        return kExitBadInput;
+      }
+      for (const auto& mode : opt.modes) {
+        std::vector<double> times, nodes, checks, lengths, dims;
+        int solved = 0;
+        for (int seed = 1; seed <= opt.runs; ++seed) {
+          PlannerParams params = s.params;
+          params.seed = static_cast<std::uint64_t>(seed);
+          params.mode = mode == "paper" ? EdgeMode::Paper : EdgeMode::Lazy;
+          const io::PlanRun& run = io::run_planner(s, planner, params);
+          if (is_error(run.result.status)) {
+            std::cerr << "handplan bench: " << file << ": " << io::explain_status(s, run) << "\n";
+            return run.result.status == Status::CapacityExhausted ? kExitCapacity : kExitBadInput;
+          }
+          times.push_back(run.time_us);
+          nodes.push_back(run.result.nodes);
+          checks.push_back(static_cast<double>(run.result.collision_checks));
+          if (run.result.solved) {
+            ++solved;
+            lengths.push_back(run.result.path_length);
+            dims.push_back(run.result.dimension);
+          }
+          std::cerr << "\r" << stem(file) << " " << planner << " " << mode << ": " << seed << "/" << opt.runs << std::flush;
+        }
+        std::cerr << "\n";
+        const double rate = static_cast<double>(solved) / opt.runs;
+        nlohmann::json row = {{"scenario", stem(file)},
+                              {"planner", planner},
+                              {"mode", mode},
+                              {"runs", opt.runs},
+                              {"success_rate", rate},
+                              {"median_us", quantile(times, 0.5)},
+                              {"p95_us", quantile(times, 0.95)},
+                              {"median_nodes", quantile(nodes, 0.5)},
+                              {"median_checks", quantile(checks, 0.5)},
+                              {"median_path_length", lengths.empty() ? nlohmann::json(nullptr) : nlohmann::json(quantile(lengths, 0.5))},
+                              {"median_dimension", dims.empty() || planner != "pmd" ? nlohmann::json(nullptr) : nlohmann::json(quantile(dims, 0.5))}};
+        rows.push_back(row);
+        if (!opt.json) {
+          std::cout << std::left << std::setw(20) << stem(file) << std::setw(6) << planner << std::setw(6) << mode
+                    << std::right << std::setw(6) << opt.runs << std::setw(8) << std::fixed << std::setprecision(2)
+                    << rate << std::setw(12) << std::setprecision(3) << quantile(times, 0.5) / 1000.0 << std::setw(12)
+                    << quantile(times, 0.95) / 1000.0 << std::setw(8) << std::setprecision(0) << quantile(nodes, 0.5)
+                    << std::setw(10) << quantile(checks, 0.5) << std::setw(9) << std::setprecision(3)
+                    << (lengths.empty() ? std::nan("") : quantile(lengths, 0.5)) << std::setw(8) << std::setprecision(1)
+                    << (dims.empty() || planner != "pmd" ? std::nan("") : quantile(dims, 0.5)) << "  " << paper_time(stem(file))
+                    << "\n";
+        }
+      }
+    }
+  }
+  if (opt.json) std::cout << rows.dump(2) << "\n";
+  return kExitOk;
+}
+
+}  // namespace
+
+void add_bench_command(CLI::App& app) {
+  auto opt = std::make_shared<BenchOptions>();
+  CLI::App* cmd = app.add_subcommand("bench", "Run seeds 1..N per scenario and planner; report medians and p95");
+  cmd->add_option("scenarios", opt->scenarios, "Scenario files (default: both paper scenarios)");
+  cmd->add_option("--planners", opt->planners, "Planners to run: pmd, prm, rrtc")->delimiter(',');
+  cmd->add_option("--modes", opt->modes, "Edge modes: paper, lazy")->delimiter(',')->check(CLI::IsMember({"paper", "lazy"}));
+  cmd->add_option("--runs", opt->runs, "Seeds 1..N")->check(CLI::PositiveNumber);
+  cmd->add_flag("--json", opt->json, "Print one JSON array of rows on stdout");
+  cmd->callback([opt] { set_exit_code(run_bench(*opt)); });
+}
+
+}  // namespace handplan::cli

@@ -1,0 +1,112 @@
+// handplan plan SCENARIO [--planner pmd|prm|rrtc] [--mode paper|lazy] [--seed N] [--json] [--out FILE]
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <memory>
+
+#include "commands.hpp"
+#include "result_io.hpp"
+#include "run_planner.hpp"
+
+namespace handplan::cli {
+namespace {
+
+struct PlanOptions {
+  std::string scenario;
+  std::string planner = "pmd";
+  std::string mode;
+  long long seed = -1;
+  bool json = false;
+  bool no_smoothing = false;
+  std::string out;
+};
+
+int exit_for(Status st) {
+  if (st == Status::Ok) return kExitOk;
+  if (st == Status::CapacityExhausted) return kExitCapacity;
+  if (is_error(st)) return kExitBadInput;
+  return kExitNoPath;
+}
+
+void print_summary(const io::ScenarioFile& s, const io::PlanRun& run, const io::ResultMeta& meta) {
+  const PlanResult& r = run.result;
+  std::cout << "scenario " << s.name << ": " << (r.solved ? "solved" : "not solved") << " (" << status_name(r.status)
+            << ") by " << meta.planner << " (" << meta.mode << " edges, seed " << meta.seed << ")\n";
+  if (meta.planner == "pmd") {
+    std::cout << "  dimension j = " << r.dimension << " of " << s.robot->pmd.dims << ", k_max = " << r.k_max
+              << " arm configurations" << (r.box_grown ? ", PMD box grown to hold start/goal" : "") << "\n";
+  }
+  std::cout << "  roadmap: " << r.nodes << " nodes, " << r.edges << " edges; " << r.collision_checks
+            << " collision checks; " << std::fixed << std::setprecision(3) << run.time_us / 1000.0 << " ms\n";
+  if (r.solved) {
+    std::cout << "  path: " << r.path.size() << " waypoints, length " << std::setprecision(4) << r.path_length
+              << " (normalized joint units)" << (r.smoothed ? ", shortcut-smoothed" : "") << "\n";
+  }
+  for (int j = 0; j < r.dims_tried; ++j) {
+    const DimensionReport& d = r.per_dim[static_cast<std::size_t>(j)];
+    std::cout << "  j=" << d.j << ": " << d.samples << " samples, rejected: range "
+              << d.rejected[static_cast<std::size_t>(Rejection::JointRange)] << ", hand self "
+              << d.rejected[static_cast<std::size_t>(Rejection::HandSelf)] << ", scene "
+              << d.rejected[static_cast<std::size_t>(Rejection::Scene)] << "; +" << d.nodes_added << " nodes, "
+              << d.components << " components" << (d.start_goal_connected ? ", start-goal connected" : "") << "\n";
+  }
+}
+
+int run_plan(const PlanOptions& opt) {
+  io::ScenarioFile s;
+  try {
+    s = io::load_scenario(opt.scenario);
+  } catch (const io::LoadError& e) {
+    std::cerr << "handplan plan: " << e.what() << "\n";
+    return kExitBadInput;
+  }
+  if (!io::known_planner(opt.planner)) {
+    std::cerr << "handplan plan: --planner: expected one of " << io::planner_names() << ", got '" << opt.planner << "'\n";
+    return kExitBadInput;
+  }
+  PlannerParams params = s.params;
+  if (!opt.mode.empty()) params.mode = opt.mode == "paper" ? EdgeMode::Paper : EdgeMode::Lazy;
+  if (opt.seed >= 0) params.seed = static_cast<std::uint64_t>(opt.seed);
+  if (opt.no_smoothing) params.smoothing = false;
+  io::PlanRun& run = io::run_planner(s, opt.planner, params);
+  io::ResultMeta meta{opt.planner, params.mode == EdgeMode::Paper ? "paper" : "lazy", params.seed, run.time_us};
+  const int code = exit_for(run.result.status);
+  if (is_error(run.result.status)) {
+    std::cerr << "handplan plan: " << s.path << ": " << io::explain_status(s, run) << "\n";
+  }
+  if (run.world == nullptr) return code;
+  const nlohmann::json j = io::result_json(s, *run.world, run.result, meta);
+  if (!opt.out.empty()) {
+    std::ofstream f(opt.out);
+    if (!f) {
+      std::cerr << "handplan plan: --out: cannot write '" << opt.out << "'\n";
+      return kExitBadInput;
+    }
+    f << j.dump(2) << "\n";
+  }
+  if (opt.json) {
+    std::cout << j.dump(2) << "\n";
+  } else {
+    print_summary(s, run, meta);
+  }
+  return code;
+}
+
+}  // namespace
+
+void add_plan_command(CLI::App& app) {
+  auto opt = std::make_shared<PlanOptions>();
+  CLI::App* cmd = app.add_subcommand("plan", "Plan a scenario and print the result (DESIGN.md section 3)");
+  cmd->add_option("scenario", opt->scenario, "Scenario file (handplan-scenario/1 JSON)")->required();
+  cmd->add_option("--planner", opt->planner, "pmd (the paper's FIND PATH), prm or rrtc (full-space baselines)")
+      ->check(CLI::IsMember({"pmd", "prm", "rrtc"}));
+  cmd->add_option("--mode", opt->mode, "Edge checking: paper (when added) or lazy (along candidate paths)")
+      ->check(CLI::IsMember({"paper", "lazy"}));
+  cmd->add_option("--seed", opt->seed, "Random seed (overrides planner.seed)")->check(CLI::NonNegativeNumber);
+  cmd->add_flag("--no-smoothing", opt->no_smoothing, "Return the roadmap path without shortcut smoothing");
+  cmd->add_flag("--json", opt->json, "Print only the result JSON on stdout (messages go to stderr)");
+  cmd->add_option("--out", opt->out, "Also write the result JSON to this file");
+  cmd->callback([opt] { set_exit_code(run_plan(*opt)); });
+}
+
+}  // namespace handplan::cli

@@ -1,0 +1,30 @@
+// The CLI's result JSON (DESIGN.md §3): solved, status, dimension, nodes,
+// edges, collision_checks, time_us, path_length, path (waypoints in the
+// scenario's angle unit; first and last exactly the scenario's start and goal
+// as given), plus diagnostics.
+#pragma once
+
+#include <nlohmann/json.hpp>
+
+#include <string>
+
+#include "handplan/planner/plan_result.hpp"
+#include "scenario_io.hpp"
+
+namespace handplan::io {
+
+struct ResultMeta {
+  std::string planner = "pmd";   // pmd, prm, rrtc
+  std::string mode = "lazy";
+  std::uint64_t seed = 1;
+  double time_us = 0.0;
+};
+
+// Waypoints of `result.path` (planning coordinates) as {"arm": [...], "hand": [...]}.
+nlohmann::json result_json(const ScenarioFile& s, const CollisionWorld& world, const PlanResult& result,
+                           const ResultMeta& meta);
+
+// A path read back from a result file: joint values (rad) per waypoint.
+std::vector<DofVector> read_result_path(const std::string& path, const ScenarioFile& s);
+
+}  // namespace handplan::io

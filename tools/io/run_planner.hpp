@@ -1,0 +1,30 @@
+// Running a planner on a loaded scenario (host side): the planners are large
+// fixed-capacity objects, allocated once per process and reused.
+#pragma once
+
+#include <string>
+
+#include "handplan/planner/plan_result.hpp"
+#include "scenario_io.hpp"
+
+namespace handplan::io {
+
+// "pmd", "prm", "rrtc".
+bool known_planner(const std::string& name);
+const char* planner_names();
+
+struct PlanRun {
+  PlanResult result;
+  double time_us = 0.0;          // wall time of plan(), smoothing included
+  const CollisionWorld* world = nullptr;
+  int bad_dof = -1;              // for OutOfRange / NotInPmdMap / InvalidArgument
+};
+
+// Plans `s` with `planner` and `params`; the result lives in a static buffer
+// per planner (one at a time: not re-entrant).
+PlanRun& run_planner(const ScenarioFile& s, const std::string& planner, const PlannerParams& params);
+
+// A message naming what the status means for this scenario (bad DOF, colliding pair).
+std::string explain_status(const ScenarioFile& s, const PlanRun& run);
+
+}  // namespace handplan::io
