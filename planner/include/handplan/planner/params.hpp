@@ -30,6 +30,10 @@ struct PlannerParams {
   bool smoothing = true;
   int smoothing_attempts = 50;
   std::int64_t max_checks = 0;  // collision-check budget; 0 = unlimited
+  // Full-space baselines (prm_planner.hpp, rrt_connect.hpp); FIND PATH ignores these.
+  double prm_radius = 0.0;      // PRM: longest edge tried (normalized units); 0 = no limit, k nearest only
+  int prm_batch = 50;           // PRM: nodes added between two searches
+  double rrt_step = 0.1;        // RRT-Connect: extension step (normalized units)
 };
 
 }  // namespace handplan

@@ -1,0 +1,100 @@
+// What the two full-space baselines (PrmPlanner, RrtConnectPlanner) share:
+// uniform samples of the whole joint-range box in planning coordinates, the
+// counted validity check that records why a sample was rejected, the checks
+// of their parameters, and how their run limits map onto statuses.
+//
+// The full space: every planning coordinate uniform in [0,1] — the arm joints
+// over their ranges and each of the H glove coordinates over [0,1], which the
+// glove -> 13 DOF map sends into the joint ranges (for a map that would leave
+// them, the checker rejects the sample as JointRange). Not the PMD box W^H:
+// the baselines know nothing of the principal motion directions.
+//
+// Limits (documented once for both):
+//   node limit   params.max_nodes, or the compiled capacity when it is 0.
+//                Reaching the compiled capacity without a path is
+//                CapacityExhausted (the buffer is full: exit 3 in the CLI);
+//                reaching a smaller run-time cap is NoPath (the planner ran to
+//                the end it was given). A full edge buffer (PRM) or a path
+//                longer than kPathCapacity is CapacityExhausted.
+//   sample limit params.max_trials * node limit samples (PRM) or iterations
+//                (RRT-Connect); then NoPath. It ends runs in which almost
+//                nothing is free (fewer than 1 in T samples).
+//   check budget params.max_checks > 0: BudgetExhausted once spent; it is
+//                polled before every sample and every segment check, so a run
+//                overshoots it by at most one segment's checks.
+//   cancel       polled before every sample and every segment check.
+#pragma once
+
+#include <atomic>
+#include <cmath>
+#include <cstdint>
+
+#include "handplan/config/status.hpp"
+#include "handplan/planner/plan_result.hpp"
+#include "handplan/planner/planning_space.hpp"
+#include "handplan/planner/query.hpp"
+#include "handplan/planner/rng.hpp"
+
+namespace handplan {
+
+// x uniform in [0,1]^dims, drawn coordinate by coordinate from rng.
+inline void sample_full_space(Rng& rng, int dims, DofVector& x) noexcept {
+  x.resize(dims);
+  for (int i = 0; i < dims; ++i) x[i] = rng.uniform();
+}
+
+// One counted validity check; a rejection is counted in rep (by reason) and
+// in stats (by colliding pair).
+inline bool check_counted(ConfigChecker& checker, const DofVector& x, DimensionReport& rep,
+                          RejectionStats& stats) noexcept {
+  Rejection why = Rejection::None;
+  Contact contact;
+  ++rep.samples;
+  const bool ok = checker.valid(x, &why, &contact);
+  if (!ok) {
+    rep.rejected[static_cast<std::size_t>(why)] += 1;
+    stats.note(why, contact);
+  }
+  return ok;
+}
+
+inline bool cancel_requested(const PlanRequest& request) noexcept {
+  return request.cancel != nullptr && request.cancel->load(std::memory_order_relaxed);
+}
+
+inline bool budget_spent(const ConfigChecker& checker, const PlannerParams& params) noexcept {
+  return params.max_checks > 0 && checker.checks() >= params.max_checks;
+}
+
+// Cancelled, BudgetExhausted, or Ok to go on.
+inline Status poll_stop(const ConfigChecker& checker, const PlanRequest& request) noexcept {
+  if (cancel_requested(request)) return Status::Cancelled;
+  if (budget_spent(checker, request.params)) return Status::BudgetExhausted;
+  return Status::Ok;
+}
+
+// The parameters both baselines use, against a node capacity; InvalidArgument
+// or Ok.
+inline Status check_full_space_params(const PlannerParams& p, int capacity) noexcept {
+  const bool ok = p.max_nodes >= 0 && p.max_nodes <= capacity && p.max_trials > 0 && p.max_checks >= 0 &&
+                  p.edge_resolution > 0.0 && std::isfinite(p.edge_resolution) && p.smoothing_attempts >= 0;
+  return ok ? Status::Ok : Status::InvalidArgument;
+}
+
+// The node limit of a run (see the top of this file).
+inline int full_space_node_limit(const PlannerParams& p, int capacity) noexcept {
+  return p.max_nodes > 0 ? p.max_nodes : capacity;
+}
+
+// The status of a run that stopped at its node limit without a path.
+inline Status node_limit_status(int limit, int capacity) noexcept {
+  return limit >= capacity ? Status::CapacityExhausted : Status::NoPath;
+}
+
+// The most frequent colliding pairs, into the run's report.
+inline void summarize_rejections(const RejectionStats& stats, DimensionReport& rep) noexcept {
+  rep.top_scene_pair = stats.most_frequent(ContactKind::Scene, &rep.top_scene_count);
+  rep.top_self_pair = stats.most_frequent(ContactKind::Self, &rep.top_self_count);
+}
+
+}  // namespace handplan

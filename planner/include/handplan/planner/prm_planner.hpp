@@ -1,0 +1,233 @@
+// The full-space PRM baseline: a classic PRM over the whole joint-range box
+// (full_space.hpp), in the same framework as FIND PATH — the same query front
+// door and smoothing (query.hpp), configuration checker, straight-line local
+// planner, roadmap, k-nearest and graph search — so that the comparison
+// measures the sampling space and nothing else.
+//
+// Start and goal are the first two nodes, the goal connected to the start at
+// once (a free straight line is found by the first search). Then: draw a
+// uniform sample, keep it as a node if it is valid, connect it to its
+// k_neighbors nearest earlier nodes within prm_radius (0: no radius) —
+//   EdgeMode::Paper  every edge checked by the local planner as it is added,
+//                    only free ones kept;
+//   EdgeMode::Lazy   edges added unchecked; GraphSearch::lazy_astar checks
+//                    those along candidate paths, one candidate at a time.
+// Every prm_batch nodes, when start and goal share a component, search.
+// Stops: solved; node limit, sample limit or a full edge buffer (after one
+// last search); check budget; cancel. full_space.hpp gives the statuses.
+//
+// Allocation-free and exception-free after construction. The object is large
+// (a roadmap and a search workspace: ~2 MB at the default capacities): make it
+// static or allocate it once.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+
+#include "handplan/config/capacities.hpp"
+#include "handplan/planner/full_space.hpp"
+#include "handplan/planner/local_planner.hpp"
+#include "handplan/planner/nearest.hpp"
+#include "handplan/planner/params.hpp"
+#include "handplan/planner/path.hpp"
+#include "handplan/planner/plan_result.hpp"
+#include "handplan/planner/planning_space.hpp"
+#include "handplan/planner/query.hpp"
+#include "handplan/planner/rng.hpp"
+#include "handplan/planner/roadmap.hpp"
+#include "handplan/planner/search.hpp"
+
+namespace handplan {
+
+template <int MaxNodes = kRoadmapNodes, int MaxEdges = kRoadmapEdges>
+class PrmPlanner {
+  static_assert(MaxNodes >= 2, "the roadmap needs room for start and goal");
+
+ public:
+  using Map = Roadmap<MaxNodes, MaxEdges>;
+
+  Status init(const RobotModel* robot, const Scene* scene) noexcept { return checker_.init(robot, scene); }
+  Status set_scene(const Scene* scene) noexcept { return checker_.set_scene(scene); }
+  ConfigChecker& checker() noexcept { return checker_; }
+  // The roadmap of the last query: node 0 is the start, node 1 the goal.
+  const Map& roadmap() const noexcept { return map_; }
+
+  // Plans request.start -> request.goal. The status is also in result.status:
+  // Ok (solved, result.path from start to goal in planning coordinates,
+  // smoothed if params.smoothing), an outcome (NoPath, BudgetExhausted,
+  // Cancelled), an error of the query (prepare_query) or InvalidArgument for
+  // bad parameters, CapacityExhausted (see full_space.hpp).
+  Status plan(const PlanRequest& request, PlanResult& result) noexcept;
+
+ private:
+  using Local = LocalPlanner<CheckerValidity>;
+
+  // Edges from node n to its nearest earlier nodes.
+  Status connect_node(NodeId n, const PlanRequest& request, Local& local, DimensionReport& rep) noexcept;
+  // A search when start and goal share a component; *found says whether
+  // node_path_ now holds a (verified) path.
+  Status search(NodeId start, NodeId goal, const PlanRequest& request, Local& local, bool* found) noexcept;
+
+  ConfigChecker checker_;
+  Map map_;
+  GraphSearch<MaxNodes> search_;
+  Rng rng_;
+  RejectionStats rejections_;
+  DefaultNeighborList near_;
+  DefaultNodePath node_path_;
+};
+
+// ---- implementation ---------------------------------------------------------------
+
+template <int MaxNodes, int MaxEdges>
+Status PrmPlanner<MaxNodes, MaxEdges>::connect_node(NodeId n, const PlanRequest& request, Local& local,
+                                                    DimensionReport& rep) noexcept {
+  const PlannerParams& p = request.params;
+  const double radius = p.prm_radius > 0.0 ? p.prm_radius : std::numeric_limits<double>::infinity();
+  const auto others = [n](NodeId m) noexcept { return m != n; };
+  Status st = k_nearest(map_, map_.config(n), static_cast<std::size_t>(p.k_neighbors), near_, others, radius);
+  if (st != Status::Ok) return st;
+  for (const Neighbor& nb : near_) {
+    EdgeState state = EdgeState::Unchecked;
+    if (p.mode == EdgeMode::Paper) {
+      st = poll_stop(checker_, request);
+      if (st != Status::Ok) return st;
+      // Both ends are nodes, hence valid: only the interior is checked.
+      if (!local.check_segment(map_.config(n), map_.config(nb.id), false)) continue;
+      state = EdgeState::Valid;
+    }
+    st = map_.add_edge(n, nb.id, nb.distance, state);
+    if (st != Status::Ok) return st;
+    ++rep.edges_added;
+  }
+  return Status::Ok;
+}
+
+template <int MaxNodes, int MaxEdges>
+Status PrmPlanner<MaxNodes, MaxEdges>::search(NodeId start, NodeId goal, const PlanRequest& request, Local& local,
+                                              bool* found) noexcept {
+  *found = false;
+  if (!map_.same_component(start, goal)) return Status::Ok;
+  if (request.params.mode == EdgeMode::Paper) {
+    const SearchResult r = search_.astar(map_, start, goal, node_path_);
+    *found = r.status == Status::Ok && r.found;
+    return r.status;
+  }
+  // Lazy: one candidate path per call, so that the budget and the cancel flag
+  // are polled between edges without the search running on after a stop.
+  Status stop = Status::Ok;
+  auto edge_valid = [&](const DofVector& from, const DofVector& to) noexcept {
+    stop = poll_stop(checker_, request);
+    return stop == Status::Ok && local.check_segment(from, to, false);
+  };
+  for (;;) {
+    const SearchResult r = search_.lazy_astar(map_, start, goal, node_path_, edge_valid, 1);
+    if (stop != Status::Ok) return stop;  // the edge it refused is not really invalid: the run ends here
+    if (r.status != Status::Ok) return r.status;
+    if (r.found) {
+      *found = true;
+      return Status::Ok;
+    }
+    if (!r.round_limit) break;  // no candidate left
+  }
+  // Invalidated edges may have split the component: recompute, so that the
+  // next batch searches only when a path may exist.
+  map_.rebuild_components();
+  return Status::Ok;
+}
+
+template <int MaxNodes, int MaxEdges>
+Status PrmPlanner<MaxNodes, MaxEdges>::plan(const PlanRequest& request, PlanResult& result) noexcept {
+  result = PlanResult{};
+  const PlannerParams& p = request.params;
+  if (check_full_space_params(p, MaxNodes) != Status::Ok || p.k_neighbors <= 0 ||
+      p.k_neighbors > kNearestCapacity || !(p.prm_radius >= 0.0) || p.prm_batch <= 0) {
+    return result.status = Status::InvalidArgument;
+  }
+  const int limit = full_space_node_limit(p, MaxNodes);
+  if (limit < 2) return result.status = Status::InvalidArgument;
+  checker_.reset_counters();
+  rejections_.clear();
+  rng_.reseed(p.seed);
+  map_.clear();
+  map_.set_max_nodes(limit);  // 2..MaxNodes on an empty roadmap: cannot fail
+
+  DofVector x_start, x_goal;
+  int bad_dof = -1;
+  Contact contact;
+  Status st = prepare_query(checker_, request, x_start, x_goal, &bad_dof, &contact);
+  if (st != Status::Ok) return result.status = st;
+
+  result.dims_tried = 1;
+  DimensionReport& rep = result.per_dim[0];
+  rep.j = 0;  // the full space, not a PMD dimension
+  Local local(CheckerValidity{&checker_}, p.edge_resolution);
+
+  NodeId start = kNoNode;
+  NodeId goal = kNoNode;
+  map_.add_node(x_start, 0, 0, &start);  // limit >= 2: both fit
+  map_.add_node(x_goal, 0, 0, &goal);
+  bool found = false;
+  st = connect_node(goal, request, local, rep);
+  if (st == Status::Ok) st = search(start, goal, request, local, &found);
+
+  const int dims = checker_.space().dims();
+  const std::int64_t max_samples = static_cast<std::int64_t>(p.max_trials) * limit;
+  int since_search = 0;
+  DofVector x;
+  while (st == Status::Ok && !found) {
+    // Limits that end the sampling; the nodes since the last search still get one.
+    Status end = Status::Ok;
+    if (map_.nodes_full()) {
+      end = node_limit_status(limit, MaxNodes);
+    } else if (rep.samples >= max_samples) {
+      end = Status::NoPath;
+    }
+    if (end != Status::Ok) {
+      if (since_search > 0) st = search(start, goal, request, local, &found);
+      if (st == Status::Ok && !found) st = end;
+      break;
+    }
+    st = poll_stop(checker_, request);
+    if (st != Status::Ok) break;
+
+    sample_full_space(rng_, dims, x);
+    if (!check_counted(checker_, x, rep, rejections_)) continue;
+    NodeId n = kNoNode;
+    map_.add_node(x, 0, 1, &n);  // not full: checked above
+    ++rep.nodes_added;
+    ++since_search;
+    st = connect_node(n, request, local, rep);
+    if (st == Status::CapacityExhausted) {  // the edge buffer is full
+      st = search(start, goal, request, local, &found);
+      if (st == Status::Ok && !found) st = Status::CapacityExhausted;
+      break;
+    }
+    if (st == Status::Ok && since_search >= p.prm_batch) {
+      since_search = 0;
+      st = search(start, goal, request, local, &found);
+    }
+  }
+
+  result.nodes = map_.node_count();
+  result.edges = map_.edge_count();
+  rep.components = map_.component_count();
+  rep.start_goal_connected = found || map_.same_component(start, goal);
+  summarize_rejections(rejections_, rep);
+  if (found) {
+    st = waypoints_from_nodes(map_, node_path_, result.path);
+    if (st == Status::Ok) {
+      result.solved = true;
+      finish_path(checker_, p, rng_, result);
+    }
+  }
+  result.status = st;
+  result.collision_checks = checker_.checks();
+  return result.status;
+}
+
+// Instantiated once in the core library (planner/src/baselines.cpp).
+extern template class PrmPlanner<kRoadmapNodes, kRoadmapEdges>;
+
+}  // namespace handplan

@@ -1,0 +1,229 @@
+// The full-space RRT-Connect baseline (Kuffner & LaValle 2000) over the whole
+// joint-range box (full_space.hpp), in the same framework as FIND PATH: the
+// same query front door and smoothing (query.hpp), configuration checker and
+// straight-line local planner.
+//
+// Two trees, rooted at the start and at the goal, take turns: the active tree
+// EXTENDs from its node nearest to a uniform sample by at most rrt_step
+// (normalized units) toward it; if that worked, the other tree CONNECTs —
+// EXTENDs toward the new node again and again until it reaches it (solved) or
+// is trapped. Then the trees swap roles. No goal bias (standard RRT-Connect).
+// Each extension checks its new configuration, then the segment from its
+// parent with the local planner at params.edge_resolution. Nearest neighbours
+// by brute force (Euclidean in planning coordinates), ties to the older node.
+// The path is the chain start root .. meeting node .. goal root, then smoothed
+// (params.smoothing). Stops and their statuses: full_space.hpp; both trees
+// together hold at most the node limit.
+//
+// The trees live in one fixed pool (tree 0 fills it from the front, tree 1
+// from the back), a parent index per node. Allocation-free and exception-free
+// after construction; ~0.7 MB at the default capacity: make it static or
+// allocate it once.
+#pragma once
+
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+
+#include "handplan/config/capacities.hpp"
+#include "handplan/planner/full_space.hpp"
+#include "handplan/planner/local_planner.hpp"
+#include "handplan/planner/params.hpp"
+#include "handplan/planner/plan_result.hpp"
+#include "handplan/planner/planning_space.hpp"
+#include "handplan/planner/query.hpp"
+#include "handplan/planner/rng.hpp"
+
+namespace handplan {
+
+template <int MaxNodes = kRoadmapNodes>
+class RrtConnectPlanner {
+  static_assert(MaxNodes >= 2, "two trees need room for their roots");
+
+ public:
+  static constexpr int kMaxNodes = MaxNodes;
+
+  Status init(const RobotModel* robot, const Scene* scene) noexcept { return checker_.init(robot, scene); }
+  Status set_scene(const Scene* scene) noexcept { return checker_.set_scene(scene); }
+  ConfigChecker& checker() noexcept { return checker_; }
+
+  // Plans request.start -> request.goal; statuses as PrmPlanner::plan. A path
+  // of more than kPathCapacity nodes is CapacityExhausted.
+  Status plan(const PlanRequest& request, PlanResult& result) noexcept;
+
+  // The trees of the last query (tree 0 from the start, tree 1 from the goal):
+  // node i's configuration and its parent's index in the same tree (-1: root).
+  int tree_size(int tree) const noexcept { return size_[at(tree)]; }
+  const DofVector& tree_node(int tree, int i) const noexcept { return q_[slot(tree, i)]; }
+  int tree_parent(int tree, int i) const noexcept { return parent_[slot(tree, i)]; }
+
+ private:
+  enum class Extend : std::uint8_t { Trapped, Advanced, Reached, Full };
+  using Local = LocalPlanner<CheckerValidity>;
+
+  static constexpr std::size_t at(int i) noexcept { return static_cast<std::size_t>(i); }
+  static constexpr std::size_t slot(int tree, int i) noexcept {
+    return static_cast<std::size_t>(tree == 0 ? i : MaxNodes - 1 - i);
+  }
+  int node_count() const noexcept { return size_[0] + size_[1]; }
+  int nearest(int tree, const DofVector& q) const noexcept;
+  // One EXTEND of `tree` from its node `from` toward `target`. *added: the
+  // node that ends there (Advanced, Reached). *stop: Cancelled or
+  // BudgetExhausted when polling stopped it (then Trapped).
+  Extend extend(int tree, int from, const DofVector& target, const PlanRequest& request, int limit, Local& local,
+                DimensionReport& rep, int* added, Status* stop) noexcept;
+
+  ConfigChecker checker_;
+  Rng rng_;
+  RejectionStats rejections_;
+  std::array<DofVector, MaxNodes> q_{};
+  std::array<std::int32_t, MaxNodes> parent_{};
+  std::array<int, 2> size_{};
+};
+
+// ---- implementation ---------------------------------------------------------------
+
+template <int MaxNodes>
+int RrtConnectPlanner<MaxNodes>::nearest(int tree, const DofVector& q) const noexcept {
+  int best = 0;
+  double best_sq = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < size_[at(tree)]; ++i) {
+    const double d = (q_[slot(tree, i)] - q).squaredNorm();
+    if (d < best_sq) {
+      best_sq = d;
+      best = i;
+    }
+  }
+  return best;
+}
+
+template <int MaxNodes>
+typename RrtConnectPlanner<MaxNodes>::Extend RrtConnectPlanner<MaxNodes>::extend(
+    int tree, int from, const DofVector& target, const PlanRequest& request, int limit, Local& local,
+    DimensionReport& rep, int* added, Status* stop) noexcept {
+  const DofVector& q_from = q_[slot(tree, from)];
+  const DofVector delta = target - q_from;
+  const double d = delta.norm();
+  if (d == 0.0) {  // already there
+    *added = from;
+    return Extend::Reached;
+  }
+  if (node_count() >= limit) return Extend::Full;
+  *stop = poll_stop(checker_, request);
+  if (*stop != Status::Ok) return Extend::Trapped;
+  const double step = request.params.rrt_step;
+  const bool reaches = d <= step;
+  // Reaching copies the target exactly, so meeting trees share the configuration bit for bit.
+  const DofVector x = reaches ? target : DofVector(q_from + (step / d) * delta);
+  if (!check_counted(checker_, x, rep, rejections_)) return Extend::Trapped;
+  if (!local.check_segment(q_from, x, false)) return Extend::Trapped;
+  const int i = size_[at(tree)]++;
+  q_[slot(tree, i)] = x;
+  parent_[slot(tree, i)] = from;
+  *added = i;
+  return reaches ? Extend::Reached : Extend::Advanced;
+}
+
+template <int MaxNodes>
+Status RrtConnectPlanner<MaxNodes>::plan(const PlanRequest& request, PlanResult& result) noexcept {
+  result = PlanResult{};
+  const PlannerParams& p = request.params;
+  if (check_full_space_params(p, MaxNodes) != Status::Ok || !(p.rrt_step > 0.0) || !std::isfinite(p.rrt_step)) {
+    return result.status = Status::InvalidArgument;
+  }
+  const int limit = full_space_node_limit(p, MaxNodes);
+  if (limit < 2) return result.status = Status::InvalidArgument;
+  checker_.reset_counters();
+  rejections_.clear();
+  rng_.reseed(p.seed);
+  size_ = {0, 0};
+
+  DofVector x_start, x_goal;
+  int bad_dof = -1;
+  Contact contact;
+  Status st = prepare_query(checker_, request, x_start, x_goal, &bad_dof, &contact);
+  if (st != Status::Ok) return result.status = st;
+
+  result.dims_tried = 1;
+  DimensionReport& rep = result.per_dim[0];
+  rep.j = 0;  // the full space, not a PMD dimension
+  Local local(CheckerValidity{&checker_}, p.edge_resolution);
+  q_[slot(0, 0)] = x_start;
+  parent_[slot(0, 0)] = -1;
+  q_[slot(1, 0)] = x_goal;
+  parent_[slot(1, 0)] = -1;
+  size_ = {1, 1};
+
+  const int dims = checker_.space().dims();
+  const std::int64_t max_iterations = static_cast<std::int64_t>(p.max_trials) * limit;
+  std::array<int, 2> meet{-1, -1};  // the meeting node in each tree
+  bool found = false;
+  int a = 0;  // the tree that extends toward the sample this iteration
+  DofVector x_rand;
+  for (std::int64_t iteration = 0; st == Status::Ok && !found; ++iteration, a = 1 - a) {
+    if (iteration >= max_iterations) {
+      st = Status::NoPath;
+      break;
+    }
+    st = poll_stop(checker_, request);
+    if (st != Status::Ok) break;
+    sample_full_space(rng_, dims, x_rand);
+    int new_a = -1;
+    const Extend ea = extend(a, nearest(a, x_rand), x_rand, request, limit, local, rep, &new_a, &st);
+    if (ea == Extend::Full) st = node_limit_status(limit, MaxNodes);
+    if (st != Status::Ok || ea == Extend::Trapped) continue;
+    // CONNECT: the other tree extends toward the new node until it gets there or is trapped.
+    const int b = 1 - a;
+    const DofVector& target = q_[slot(a, new_a)];
+    int from = nearest(b, target);  // afterwards the node just added is always the nearest
+    for (;;) {
+      int new_b = -1;
+      const Extend eb = extend(b, from, target, request, limit, local, rep, &new_b, &st);
+      if (eb == Extend::Full) st = node_limit_status(limit, MaxNodes);
+      if (st != Status::Ok || eb == Extend::Trapped) break;
+      if (eb == Extend::Reached) {
+        found = true;
+        meet[at(a)] = new_a;
+        meet[at(b)] = new_b;
+        break;
+      }
+      from = new_b;
+    }
+  }
+
+  result.nodes = node_count();
+  result.edges = node_count() - 2;  // one per non-root node
+  rep.nodes_added = result.nodes - 2;
+  rep.edges_added = result.edges;
+  rep.components = found ? 1 : 2;
+  rep.start_goal_connected = found;
+  summarize_rejections(rejections_, rep);
+  if (found) {
+    // start .. meet[0] from tree 0, then tree 1 from meet[1]'s parent to the
+    // goal (meet[1] has meet[0]'s configuration).
+    std::size_t from_start = 0;
+    std::size_t to_goal = 0;
+    for (int i = meet[0]; i >= 0; i = parent_[slot(0, i)]) ++from_start;
+    for (int i = parent_[slot(1, meet[1])]; i >= 0; i = parent_[slot(1, i)]) ++to_goal;
+    if (result.path.resize(from_start + to_goal)) {
+      std::size_t w = from_start;
+      for (int i = meet[0]; i >= 0; i = parent_[slot(0, i)]) result.path[--w] = q_[slot(0, i)];
+      w = from_start;
+      for (int i = parent_[slot(1, meet[1])]; i >= 0; i = parent_[slot(1, i)]) result.path[w++] = q_[slot(1, i)];
+      result.solved = true;
+      finish_path(checker_, p, rng_, result);
+    } else {
+      st = Status::CapacityExhausted;  // longer than kPathCapacity
+    }
+  }
+  result.status = st;
+  result.collision_checks = checker_.checks();
+  return result.status;
+}
+
+// Instantiated once in the core library (planner/src/baselines.cpp).
+extern template class RrtConnectPlanner<kRoadmapNodes>;
+
+}  // namespace handplan

@@ -1,0 +1,544 @@
+// The full-space baselines (PRM in both edge modes, RRT-Connect) on the real
+// sah_arm3 robot in synthetic scenes built here: thin walls in the plane
+// y = 0, which the whole arm lies in when the shoulder is at its centre
+// (normalized 0.5). Start and goal have the shoulder at its two limits, so
+// every path crosses that plane:
+//   free        no obstacles;
+//   gap         a wall at x >= 0.2: the arm must fold up (the straight line,
+//               with the last link level, hits it);
+//   impossible  the gap wall, its mirror at x <= -0.2 and a roof over the
+//               slot between them: with the shoulder centred, no posture of
+//               the arm fits in the slot (checked on a grid below), so no
+//               path exists.
+// Every returned path is re-checked densely by a checker of the test's own.
+#include <doctest/doctest.h>
+
+#include <array>
+#include <atomic>
+#include <cmath>
+#include <cstdint>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "alloc_counter.hpp"
+#include "handplan/planner/local_planner.hpp"
+#include "handplan/planner/prm_planner.hpp"
+#include "handplan/planner/rrt_connect.hpp"
+#include "robot_io.hpp"
+#include "test_support.hpp"
+
+using namespace handplan;
+
+namespace {
+
+constexpr double kDenseStep = 0.002;  // the independent re-check: 5x finer than the default edge resolution
+
+// sah_arm3 as committed, loaded through a copy in a temporary folder:
+// - with its hand hulls when config/robots/sah_hand_geometry.json exists,
+//   else without "hand_geometry" (arm shapes only; the hand then never
+//   collides);
+// - with base-forearm exempt from self-collision: the forearm capsule's end
+//   cap is centred on the forearm joint, 5 cm above the base cylinder's top,
+//   and has a 5 cm radius, so the two touch in every configuration (a property
+//   of the model the planners cannot change, reported; the pair cannot meet
+//   anywhere else).
+const RobotModel& test_robot() {
+  static std::unique_ptr<RobotModel> robot = [] {
+    namespace fs = std::filesystem;
+    const fs::path robots = fs::path(test::source_dir()) / "config" / "robots";
+    std::ifstream in(robots / "sah_arm3.json");
+    nlohmann::json j = nlohmann::json::parse(in);
+    const fs::path geometry = robots / "sah_hand_geometry.json";
+    if (fs::exists(geometry)) {
+      j["hand_geometry"]["file"] = geometry.string();
+    } else {
+      j.erase("hand_geometry");
+    }
+    j["extra_allowed_collisions"].push_back(nlohmann::json::array({"base", "forearm"}));
+    const fs::path dir = fs::temp_directory_path() / "handplan_test_baselines";
+    fs::create_directories(dir);
+    const fs::path copy = dir / "sah_arm3.json";
+    std::ofstream(copy) << j.dump(1);
+    return io::load_robot(copy.string());
+  }();
+  return *robot;
+}
+
+bool has_hand_geometry() {
+  return std::filesystem::exists(std::filesystem::path(test::source_dir()) / "config/robots/sah_hand_geometry.json");
+}
+
+void add_box(Scene& scene, const Vec3& centre, const Vec3& size) {
+  Obstacle& o = scene.obstacles[static_cast<std::size_t>(scene.count++)];
+  o.name.assign("wall");
+  o.shape.type = ShapeType::Box;
+  o.shape.half_extents = 0.5 * size;
+  o.shape.local.t = centre;
+}
+
+enum class SceneKind { Free, Gap, Impossible };
+
+std::unique_ptr<Scene> make_scene(SceneKind kind) {
+  auto scene = std::make_unique<Scene>();
+  if (kind == SceneKind::Free) return scene;
+  add_box(*scene, Vec3(0.7, 0.0, 0.5), Vec3(1.0, 0.05, 2.0));  // x in [0.2, 1.2]
+  if (kind == SceneKind::Impossible) {
+    add_box(*scene, Vec3(-0.7, 0.0, 0.5), Vec3(1.0, 0.05, 2.0));  // x in [-1.2, -0.2]
+    add_box(*scene, Vec3(0.0, 0.0, 1.0), Vec3(0.4, 0.05, 1.1));   // the roof, z >= 0.45
+  }
+  return scene;
+}
+
+// Planning coordinates: shoulder, forearm, palm (normalized), then every
+// glove coordinate at `hand`.
+DofVector planning(double shoulder, double forearm, double palm, double hand) {
+  DofVector x(test_robot().arm_dofs + test_robot().pmd.dims);
+  x.setConstant(hand);
+  x[0] = shoulder;
+  x[1] = forearm;
+  x[2] = palm;
+  return x;
+}
+
+DofVector joints(const DofVector& x) {
+  DofVector q;
+  PlanningSpace(&test_robot()).to_joints(x, q);
+  return q;
+}
+
+// Start and goal of a scene: the shoulder at its limits.
+PlanRequest request_for(SceneKind kind, std::uint64_t seed = 1) {
+  PlanRequest r;
+  if (kind == SceneKind::Free) {
+    r.start = joints(planning(0.1, 0.2, 0.3, 0.3));
+    r.goal = joints(planning(0.9, 0.7, 0.8, 0.6));
+  } else {
+    r.start = joints(planning(0.0, 0.0, 0.0, 0.4));  // last link level, pointing out
+    r.goal = joints(planning(1.0, 0.0, 0.0, 0.6));
+  }
+  r.params.seed = seed;
+  return r;
+}
+
+bool same_bits(const DofVector& a, const DofVector& b) {
+  if (a.size() != b.size()) return false;
+  for (int i = 0; i < a.size(); ++i) {
+    if (!(a[i] == b[i])) return false;
+  }
+  return true;
+}
+
+// Is every point of the straight segment a-b valid, sampled every kDenseStep?
+// *bad_t: where it is not.
+bool segment_densely_valid(ConfigChecker& checker, const DofVector& a, const DofVector& b, double* bad_t = nullptr) {
+  const int steps = static_cast<int>(std::ceil((b - a).norm() / kDenseStep));
+  for (int i = 0; i <= steps; ++i) {
+    const double t = steps == 0 ? 0.0 : static_cast<double>(i) / steps;
+    if (!checker.valid(DofVector(a + t * (b - a)))) {
+      if (bad_t != nullptr) *bad_t = t;
+      return false;
+    }
+  }
+  return true;
+}
+
+// The checks every returned path must pass: it starts and ends exactly at the
+// query's planning coordinates, every segment is densely valid (a checker of
+// the test's own), and path_length is its length in joint units.
+void check_solution(const Scene& scene, const PlanRequest& request, const PlanResult& result) {
+  REQUIRE(result.status == Status::Ok);
+  REQUIRE(result.solved);
+  REQUIRE(result.path.size() >= 2);
+  CHECK(result.dimension == 0);
+  CHECK(result.dims_tried == 1);
+  const PlanningSpace space(&test_robot());
+  DofVector x_start, x_goal;
+  REQUIRE(space.from_joints(request.start, x_start) == Status::Ok);
+  REQUIRE(space.from_joints(request.goal, x_goal) == Status::Ok);
+  CHECK(same_bits(result.path[0], x_start));
+  CHECK(same_bits(result.path.back(), x_goal));
+  auto checker = std::make_unique<ConfigChecker>();
+  REQUIRE(checker->init(&test_robot(), &scene) == Status::Ok);
+  double length = 0.0;
+  for (std::size_t i = 1; i < result.path.size(); ++i) {
+    double bad_t = -1.0;
+    const bool ok = segment_densely_valid(*checker, result.path[i - 1], result.path[i], &bad_t);
+    INFO("segment " << i - 1 << " -> " << i << " of " << result.path.size() - 1 << ": first invalid point at t = "
+                    << bad_t);
+    CHECK(ok);
+    length += space.joint_distance(result.path[i - 1], result.path[i]);
+  }
+  CHECK(result.path_length == doctest::Approx(length).epsilon(1e-12));
+  CHECK(result.collision_checks > 0);
+  CHECK(result.nodes >= 2);
+}
+
+template <class Planner>
+std::unique_ptr<Planner> make_planner(const Scene& scene) {
+  auto planner = std::make_unique<Planner>();
+  REQUIRE(planner->init(&test_robot(), &scene) == Status::Ok);
+  return planner;
+}
+
+template <class Planner>
+std::unique_ptr<PlanResult> run(Planner& planner, const PlanRequest& request) {
+  auto result = std::make_unique<PlanResult>();
+  const Status st = planner.plan(request, *result);
+  CHECK(st == result->status);
+  return result;
+}
+
+using Prm = PrmPlanner<>;
+using Rrt = RrtConnectPlanner<>;
+
+PlanRequest with_mode(PlanRequest r, EdgeMode mode) {
+  r.params.mode = mode;
+  return r;
+}
+
+}  // namespace
+
+TEST_CASE("the synthetic scenes are what the tests assume") {
+  MESSAGE(std::string(has_hand_geometry() ? "sah_arm3 with its hand hulls" : "sah_arm3 without hand hulls (no geometry file)"));
+  const auto gap = make_scene(SceneKind::Gap);
+  const auto impossible = make_scene(SceneKind::Impossible);
+  auto checker = std::make_unique<ConfigChecker>();
+  REQUIRE(checker->init(&test_robot(), impossible.get()) == Status::Ok);
+  const PlanRequest r = request_for(SceneKind::Impossible);
+  const PlanningSpace space(&test_robot());
+  DofVector xs, xg;
+  REQUIRE(space.from_joints(r.start, xs) == Status::Ok);
+  REQUIRE(space.from_joints(r.goal, xg) == Status::Ok);
+  CHECK(checker->valid(xs));
+  CHECK(checker->valid(xg));
+  // With the shoulder centred, no arm posture fits the slot (a 41 x 41 grid
+  // over forearm and palm, the hand at the start's posture).
+  int free_centred = 0;
+  for (int i = 0; i <= 40; ++i) {
+    for (int k = 0; k <= 40; ++k) free_centred += checker->valid(planning(0.5, i / 40.0, k / 40.0, 0.4)) ? 1 : 0;
+  }
+  CHECK(free_centred == 0);
+  // The gap scene blocks the straight line but not the folded arm.
+  REQUIRE(checker->init(&test_robot(), gap.get()) == Status::Ok);
+  CHECK_FALSE(segment_densely_valid(*checker, xs, xg));
+  CHECK(checker->valid(planning(0.5, 0.0, 1.0, 0.5)));
+}
+
+TEST_CASE("free scene: every planner solves and its path is densely valid") {
+  const auto scene = make_scene(SceneKind::Free);
+  const PlanRequest request = request_for(SceneKind::Free);
+  auto prm = make_planner<Prm>(*scene);
+  auto rrt = make_planner<Rrt>(*scene);
+  SUBCASE("PRM, paper mode") {
+    const auto result = run(*prm, with_mode(request, EdgeMode::Paper));
+    check_solution(*scene, request, *result);
+    CHECK(result->path.size() == 2);  // the straight line is free: start and goal connect at once
+  }
+  SUBCASE("PRM, lazy mode") {
+    const auto result = run(*prm, with_mode(request, EdgeMode::Lazy));
+    check_solution(*scene, request, *result);
+    CHECK(result->path.size() == 2);
+  }
+  SUBCASE("RRT-Connect") {
+    const auto result = run(*rrt, request);
+    check_solution(*scene, request, *result);
+    CHECK(result->edges == result->nodes - 2);
+    CHECK(result->per_dim[0].samples > 0);
+  }
+}
+
+TEST_CASE("gap scene: every planner finds a detour, densely valid (seeded sweep)") {
+  const auto scene = make_scene(SceneKind::Gap);
+  auto prm = make_planner<Prm>(*scene);
+  auto rrt = make_planner<Rrt>(*scene);
+  const int runs = test::sweep_count(3);
+  const std::uint64_t first_seed = test::sweep_seed(1);
+  for (int i = 0; i < runs; ++i) {
+    const PlanRequest request = request_for(SceneKind::Gap, first_seed + static_cast<std::uint64_t>(i));
+    INFO("seed " << request.params.seed);
+    const auto lazy = run(*prm, with_mode(request, EdgeMode::Lazy));
+    check_solution(*scene, request, *lazy);
+    CHECK(lazy->path.size() > 2);
+    const auto connect = run(*rrt, request);
+    check_solution(*scene, request, *connect);
+    CHECK(connect->path.size() > 2);
+  }
+}
+
+TEST_CASE("PRM: lazy and paper mode build the same roadmap nodes and find equally long paths") {
+  const auto scene = make_scene(SceneKind::Gap);
+  auto prm = make_planner<Prm>(*scene);
+  PlanRequest request = request_for(SceneKind::Gap, test::sweep_seed(2));
+  request.params.smoothing = false;
+  request.params.k_neighbors = 6;  // keeps paper mode's edge checks affordable
+  const auto paper = run(*prm, with_mode(request, EdgeMode::Paper));
+  check_solution(*scene, request, *paper);
+  const auto lazy = run(*prm, with_mode(request, EdgeMode::Lazy));
+  check_solution(*scene, request, *lazy);
+  // The same samples; at each search both see the same free edges (lazy
+  // mode assumes the unchecked ones free and verifies its candidate).
+  CHECK(lazy->nodes == paper->nodes);
+  CHECK(lazy->path_length == doctest::Approx(paper->path_length).epsilon(1e-12));
+  CHECK(lazy->edges >= paper->edges);
+  CHECK(lazy->collision_checks < paper->collision_checks);
+}
+
+TEST_CASE("impossible scene: NoPath at a node cap or the sample limit, BudgetExhausted at a check budget") {
+  const auto scene = make_scene(SceneKind::Impossible);
+  auto prm = make_planner<Prm>(*scene);
+  auto rrt = make_planner<Rrt>(*scene);
+  const int dims = test_robot().arm_dofs + test_robot().pmd.dims;
+  SUBCASE("run-time node cap") {
+    PlanRequest request = request_for(SceneKind::Impossible);
+    request.params.max_nodes = 60;
+    request.params.max_trials = 10000;  // about 1 sample in 100 is free here: the sample limit must not end it first
+    for (EdgeMode mode : {EdgeMode::Lazy, EdgeMode::Paper}) {
+      const auto r = run(*prm, with_mode(request, mode));
+      CHECK(r->status == Status::NoPath);
+      CHECK_FALSE(r->solved);
+      CHECK(r->path.size() == 0);
+      CHECK(r->nodes == 60);
+      CHECK(r->per_dim[0].nodes_added == 58);
+      CHECK(r->per_dim[0].samples > r->per_dim[0].nodes_added);  // the walls reject samples
+      CHECK(r->per_dim[0].rejected[static_cast<std::size_t>(Rejection::Scene)] > 0);
+      CHECK(r->per_dim[0].top_scene_count > 0);
+      CHECK_FALSE(r->per_dim[0].start_goal_connected);
+    }
+    const auto c = run(*rrt, request);
+    CHECK(c->status == Status::NoPath);
+    CHECK_FALSE(c->solved);
+    CHECK(c->nodes == 60);
+  }
+  SUBCASE("sample limit: max_trials samples per node of the cap") {
+    PlanRequest request = request_for(SceneKind::Impossible);
+    request.params.max_nodes = 60;
+    request.params.max_trials = 3;
+    for (EdgeMode mode : {EdgeMode::Lazy, EdgeMode::Paper}) {
+      const auto r = run(*prm, with_mode(request, mode));
+      CHECK(r->status == Status::NoPath);
+      CHECK(r->per_dim[0].samples == 3 * 60);
+      CHECK(r->nodes < 60);
+    }
+    const auto c = run(*rrt, request);
+    CHECK(c->status == Status::NoPath);
+    CHECK(c->nodes < 60);
+  }
+  SUBCASE("check budget: stops within one segment of it") {
+    PlanRequest request = request_for(SceneKind::Impossible);
+    request.params.max_checks = 3000;
+    // A segment costs at most 2^depth - 1 interior checks (+ its end for RRT-Connect).
+    const int longest_edge = (1 << bisection_depth(std::sqrt(static_cast<double>(dims)), request.params.edge_resolution)) - 1;
+    const int extension = 1 << bisection_depth(request.params.rrt_step, request.params.edge_resolution);
+    for (EdgeMode mode : {EdgeMode::Lazy, EdgeMode::Paper}) {
+      const auto r = run(*prm, with_mode(request, mode));
+      CHECK(r->status == Status::BudgetExhausted);
+      CHECK_FALSE(r->solved);
+      CHECK(r->collision_checks >= 3000);
+      CHECK(r->collision_checks <= 3000 + longest_edge);
+    }
+    const auto c = run(*rrt, request);
+    CHECK(c->status == Status::BudgetExhausted);
+    CHECK(c->collision_checks >= 3000);
+    CHECK(c->collision_checks <= 3000 + extension);
+  }
+}
+
+TEST_CASE("the compiled capacity: a full buffer before any path is CapacityExhausted") {
+  const auto scene = make_scene(SceneKind::Impossible);
+  PlanRequest request = request_for(SceneKind::Impossible);
+  request.params.max_trials = 10000;  // not the sample limit
+  SUBCASE("PRM node buffer") {
+    auto prm = make_planner<PrmPlanner<32, 1024>>(*scene);
+    const auto r = run(*prm, request);
+    CHECK(r->status == Status::CapacityExhausted);
+    CHECK(r->nodes == 32);
+    CHECK_FALSE(r->solved);
+    // A run-time cap above the capacity is refused.
+    PlanRequest over = request;
+    over.params.max_nodes = 33;
+    CHECK(run(*prm, over)->status == Status::InvalidArgument);
+    // The capacity itself as the cap is the buffer: still CapacityExhausted.
+    over.params.max_nodes = 32;
+    CHECK(run(*prm, over)->status == Status::CapacityExhausted);
+  }
+  SUBCASE("PRM edge buffer") {
+    auto prm = make_planner<PrmPlanner<256, 40>>(*scene);
+    const auto r = run(*prm, with_mode(request, EdgeMode::Lazy));
+    CHECK(r->status == Status::CapacityExhausted);
+    CHECK(r->edges == 40);
+    CHECK(r->nodes < 256);
+  }
+  SUBCASE("RRT-Connect node pool") {
+    auto rrt = make_planner<RrtConnectPlanner<24>>(*scene);
+    const auto r = run(*rrt, request);
+    CHECK(r->status == Status::CapacityExhausted);
+    CHECK(r->nodes == 24);
+    CHECK(rrt->tree_size(0) + rrt->tree_size(1) == 24);
+    CHECK(rrt->tree_size(0) >= 1);
+    CHECK(rrt->tree_size(1) >= 1);
+  }
+  SUBCASE("RRT-Connect path longer than kPathCapacity") {
+    const auto free_scene = make_scene(SceneKind::Free);
+    auto rrt = make_planner<Rrt>(*free_scene);
+    PlanRequest tiny_steps = request_for(SceneKind::Free);
+    tiny_steps.params.rrt_step = 0.002;
+    const PlanningSpace space(&test_robot());
+    DofVector xs, xg;
+    REQUIRE(space.from_joints(tiny_steps.start, xs) == Status::Ok);
+    REQUIRE(space.from_joints(tiny_steps.goal, xg) == Status::Ok);
+    REQUIRE((xg - xs).norm() / tiny_steps.params.rrt_step > kPathCapacity);  // no shorter chain exists
+    const auto r = run(*rrt, tiny_steps);
+    CHECK(r->status == Status::CapacityExhausted);
+    CHECK_FALSE(r->solved);
+    CHECK(r->path.size() == 0);
+  }
+}
+
+TEST_CASE("the RRT-Connect trees: rooted at start and goal, every edge at most one step and free") {
+  const auto scene = make_scene(SceneKind::Gap);
+  auto rrt = make_planner<Rrt>(*scene);
+  const PlanRequest request = request_for(SceneKind::Gap, test::sweep_seed(3));
+  const auto r = run(*rrt, request);
+  check_solution(*scene, request, *r);
+  const PlanningSpace space(&test_robot());
+  DofVector xs, xg;
+  REQUIRE(space.from_joints(request.start, xs) == Status::Ok);
+  REQUIRE(space.from_joints(request.goal, xg) == Status::Ok);
+  CHECK(same_bits(rrt->tree_node(0, 0), xs));
+  CHECK(same_bits(rrt->tree_node(1, 0), xg));
+  auto checker = std::make_unique<ConfigChecker>();
+  REQUIRE(checker->init(&test_robot(), scene.get()) == Status::Ok);
+  int edges = 0;
+  for (int t = 0; t < 2; ++t) {
+    CHECK(rrt->tree_parent(t, 0) == -1);
+    for (int i = 1; i < rrt->tree_size(t); ++i) {
+      const int parent = rrt->tree_parent(t, i);
+      REQUIRE(parent >= 0);
+      REQUIRE(parent < i);
+      const DofVector& a = rrt->tree_node(t, parent);
+      const DofVector& b = rrt->tree_node(t, i);
+      CHECK((b - a).norm() <= request.params.rrt_step * (1.0 + 1e-12));
+      CHECK(segment_densely_valid(*checker, a, b));
+      ++edges;
+    }
+  }
+  CHECK(edges == r->edges);
+}
+
+TEST_CASE("query errors: start or goal in collision, out of range, bad parameters") {
+  const auto scene = make_scene(SceneKind::Gap);
+  // A block around the start's last link.
+  auto blocked = std::make_unique<Scene>(*scene);
+  add_box(*blocked, Vec3(0.15, -0.09, 0.35), Vec3(0.08, 0.08, 0.08));
+  auto prm = make_planner<Prm>(*blocked);
+  auto rrt = make_planner<Rrt>(*blocked);
+  const PlanRequest request = request_for(SceneKind::Gap);
+  CHECK(run(*prm, request)->status == Status::StartInCollision);
+  CHECK(run(*rrt, request)->status == Status::StartInCollision);
+  PlanRequest reversed = request;
+  reversed.start = request.goal;
+  reversed.goal = request.start;
+  CHECK(run(*prm, reversed)->status == Status::GoalInCollision);
+  CHECK(run(*rrt, reversed)->status == Status::GoalInCollision);
+
+  PlanRequest out_of_range = request;
+  out_of_range.start[0] = test_robot().dofs[0].upper + 0.1;
+  CHECK(run(*prm, out_of_range)->status == Status::OutOfRange);
+  CHECK(run(*rrt, out_of_range)->status == Status::OutOfRange);
+
+  PlanRequest bad = request;
+  bad.params.k_neighbors = 0;
+  CHECK(run(*prm, bad)->status == Status::InvalidArgument);
+  bad = request;
+  bad.params.prm_batch = 0;
+  CHECK(run(*prm, bad)->status == Status::InvalidArgument);
+  bad = request;
+  bad.params.rrt_step = 0.0;
+  CHECK(run(*rrt, bad)->status == Status::InvalidArgument);
+  bad = request;
+  bad.params.edge_resolution = -1.0;
+  CHECK(run(*prm, bad)->status == Status::InvalidArgument);
+  CHECK(run(*rrt, bad)->status == Status::InvalidArgument);
+  bad = request;
+  bad.params.max_nodes = 1;
+  CHECK(run(*prm, bad)->status == Status::InvalidArgument);
+  CHECK(run(*rrt, bad)->status == Status::InvalidArgument);
+}
+
+TEST_CASE("a cancelled query stops with Cancelled") {
+  const auto scene = make_scene(SceneKind::Gap);
+  auto prm = make_planner<Prm>(*scene);
+  auto rrt = make_planner<Rrt>(*scene);
+  std::atomic<bool> cancel{true};
+  PlanRequest request = request_for(SceneKind::Gap);
+  request.cancel = &cancel;
+  for (EdgeMode mode : {EdgeMode::Lazy, EdgeMode::Paper}) {
+    const auto r = run(*prm, with_mode(request, mode));
+    CHECK(r->status == Status::Cancelled);
+    CHECK(r->collision_checks <= 2);  // start and goal only
+  }
+  const auto c = run(*rrt, request);
+  CHECK(c->status == Status::Cancelled);
+  CHECK(c->collision_checks <= 2);
+}
+
+TEST_CASE("the same seed gives the same path bit for bit; another seed another path") {
+  const auto scene = make_scene(SceneKind::Gap);
+  auto prm = make_planner<Prm>(*scene);
+  auto rrt = make_planner<Rrt>(*scene);
+  auto same = [](const PlanResult& a, const PlanResult& b) {
+    if (a.path.size() != b.path.size() || a.nodes != b.nodes || a.edges != b.edges ||
+        a.collision_checks != b.collision_checks) {
+      return false;
+    }
+    for (std::size_t i = 0; i < a.path.size(); ++i) {
+      if (!same_bits(a.path[i], b.path[i])) return false;
+    }
+    return true;
+  };
+  const std::uint64_t seed = test::sweep_seed(5);
+  for (int which = 0; which < 2; ++which) {
+    INFO((which == 0 ? "PRM" : "RRT-Connect"));
+    auto plan = [&](std::uint64_t s) { return which == 0 ? run(*prm, request_for(SceneKind::Gap, s)) : run(*rrt, request_for(SceneKind::Gap, s)); };
+    const auto a = plan(seed);
+    const auto b = plan(seed);
+    const auto c = plan(seed + 1);
+    REQUIRE(a->solved);
+    REQUIRE(c->solved);
+    CHECK(same(*a, *b));
+    CHECK_FALSE(same(*a, *c));
+  }
+}
+
+TEST_CASE("plan() allocates nothing") {
+  REQUIRE(test::allocation_counting_available());
+  const auto scene = make_scene(SceneKind::Gap);
+  auto prm = make_planner<Prm>(*scene);
+  auto rrt = make_planner<Rrt>(*scene);
+  const auto impossible = make_scene(SceneKind::Impossible);
+  auto small = make_planner<PrmPlanner<32, 1024>>(*impossible);
+  auto result = std::make_unique<PlanResult>();
+  const PlanRequest request = request_for(SceneKind::Gap);
+  const PlanRequest paper = with_mode(request, EdgeMode::Paper);
+  PlanRequest hopeless = request_for(SceneKind::Impossible);
+  hopeless.params.max_trials = 10000;
+  std::array<Status, 4> status{};
+  long count = -1;
+  {
+    test::CountAllocations allocations;  // no doctest assertion in here: they may allocate
+    status[0] = prm->plan(request, *result);
+    status[1] = prm->plan(paper, *result);
+    status[2] = rrt->plan(request, *result);
+    status[3] = small->plan(hopeless, *result);
+    count = allocations.count();
+  }
+  CHECK(count == 0);
+  CHECK(status[0] == Status::Ok);
+  CHECK(status[1] == Status::Ok);
+  CHECK(status[2] == Status::Ok);
+  CHECK(status[3] == Status::CapacityExhausted);
+}
