@@ -37,28 +37,17 @@ namespace {
 
 constexpr double kDenseStep = 0.002;  // the independent re-check: 5x finer than the default edge resolution
 
-// sah_arm3 as committed, loaded through a copy in a temporary folder:
-// - with its hand hulls when config/robots/sah_hand_geometry.json exists,
-//   else without "hand_geometry" (arm shapes only; the hand then never
-//   collides);
-// - with base-forearm exempt from self-collision: the forearm capsule's end
-//   cap is centred on the forearm joint, 5 cm above the base cylinder's top,
-//   and has a 5 cm radius, so the two touch in every configuration (a property
-//   of the model the planners cannot change, reported; the pair cannot meet
-//   anywhere else).
+// sah_arm3 as committed, with its hand hulls when
+// config/robots/sah_hand_geometry.json exists; else a copy in a temporary
+// folder without "hand_geometry" (arm shapes only: the hand never collides).
 const RobotModel& test_robot() {
   static std::unique_ptr<RobotModel> robot = [] {
     namespace fs = std::filesystem;
     const fs::path robots = fs::path(test::source_dir()) / "config" / "robots";
+    if (fs::exists(robots / "sah_hand_geometry.json")) return io::load_robot((robots / "sah_arm3.json").string());
     std::ifstream in(robots / "sah_arm3.json");
     nlohmann::json j = nlohmann::json::parse(in);
-    const fs::path geometry = robots / "sah_hand_geometry.json";
-    if (fs::exists(geometry)) {
-      j["hand_geometry"]["file"] = geometry.string();
-    } else {
-      j.erase("hand_geometry");
-    }
-    j["extra_allowed_collisions"].push_back(nlohmann::json::array({"base", "forearm"}));
+    j.erase("hand_geometry");
     const fs::path dir = fs::temp_directory_path() / "handplan_test_baselines";
     fs::create_directories(dir);
     const fs::path copy = dir / "sah_arm3.json";
