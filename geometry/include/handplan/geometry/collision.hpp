@@ -20,8 +20,10 @@ struct CollisionStats {
   std::uint64_t bound_rejects = 0;    // answered by the bounding spheres
   std::uint64_t closed_form = 0;      // answered in closed form
   std::uint64_t ccd_calls = 0;        // answered by libccd
-  std::uint64_t support_calls = 0;    // support-function evaluations inside libccd
+  std::uint64_t support_calls = 0;    // Minkowski-difference support evaluations inside libccd
   std::uint64_t iteration_caps = 0;   // libccd ran out of iterations (counted as collision)
+  std::uint64_t uncertified = 0;      // libccd said "apart" without a separating direction to
+                                      // prove it (counted as collision, see docs/COLLISION.md)
 };
 
 // A shape placed in the world: `pose` is the world pose of the shape's own
@@ -41,6 +43,21 @@ BoundingSphere bounding_sphere(const Shape& shape) noexcept;
 
 // True when the two (inflated) shapes intersect or touch.
 bool shapes_intersect(const PlacedShape& a, const PlacedShape& b, CollisionStats* stats = nullptr) noexcept;
+
+// How the libccd path runs (docs/COLLISION.md). The defaults are what the
+// planner uses; tests and benchmarks pass others, e.g. a tiny
+// max_support_calls to exercise the iteration cap, or the other algorithm.
+enum class CcdAlgorithm : std::uint8_t { Mpr, Gjk };
+struct CcdSettings {
+  CcdAlgorithm algorithm = CcdAlgorithm::Mpr;
+  // Budget of Minkowski-difference support evaluations per test; running out
+  // counts as a collision (CollisionStats::iteration_caps).
+  int max_support_calls = 100;
+  // MPR's portal tolerance, relative to the pair's combined bounding radius.
+  double mpr_tolerance = 1e-9;
+};
+bool shapes_intersect(const PlacedShape& a, const PlacedShape& b, const CcdSettings& settings,
+                      CollisionStats* stats = nullptr) noexcept;
 
 // Squared distance between segments [p0,p1] and [q0,q1] (closed form).
 double segment_segment_distance_sq(const Vec3& p0, const Vec3& p1, const Vec3& q0, const Vec3& q1) noexcept;

@@ -1,0 +1,184 @@
+#include "handplan/geometry/collision.hpp"
+
+#include <cmath>
+
+#include "ccd_support.hpp"
+
+namespace handplan {
+namespace {
+
+double clamp01(double x) noexcept { return x < 0.0 ? 0.0 : (x > 1.0 ? 1.0 : x); }
+
+double point_segment_dist_sq(const Vec3& x, const Vec3& p0, const Vec3& p1) noexcept {
+  const Vec3 d = p1 - p0;
+  const double len_sq = d.squaredNorm();
+  const double t = len_sq > 0.0 ? clamp01((x - p0).dot(d) / len_sq) : 0.0;
+  return (p0 + t * d - x).squaredNorm();
+}
+
+// Squared distance from a point (in the box frame) to a box.
+double point_box_dist_sq(const Vec3& q, const Vec3& half) noexcept {
+  const Vec3 out = (q.cwiseAbs() - half).cwiseMax(0.0);
+  return out.squaredNorm();
+}
+
+// Squared distance from a point (in the cylinder frame) to a solid cylinder.
+double point_cylinder_dist_sq(const Vec3& q, double radius, double half_length) noexcept {
+  const double dr = std::sqrt(q.x() * q.x() + q.y() * q.y()) - radius;
+  const double dz = std::abs(q.z()) - half_length;
+  const double er = dr > 0.0 ? dr : 0.0;
+  const double ez = dz > 0.0 ? dz : 0.0;
+  return er * er + ez * ez;
+}
+
+// The capsule's segment, world frame.
+void capsule_segment(const PlacedShape& c, Vec3& p0, Vec3& p1) noexcept {
+  const Vec3 axis = c.pose.R.col(2) * c.shape->half_length;
+  p0 = c.pose.t - axis;
+  p1 = c.pose.t + axis;
+}
+
+bool within(double dist_sq, double reach) noexcept { return dist_sq <= reach * reach; }
+
+// Closed forms. `s` is a sphere (or a capsule for capsule_capsule); reach is
+// the sum of the radii and margins.
+bool sphere_capsule(const PlacedShape& s, const PlacedShape& c) noexcept {
+  Vec3 p0, p1;
+  capsule_segment(c, p0, p1);
+  const double reach = s.shape->radius + c.shape->radius + s.margin + c.margin;
+  return within(point_segment_dist_sq(s.pose.t, p0, p1), reach);
+}
+
+bool capsule_capsule(const PlacedShape& a, const PlacedShape& b) noexcept {
+  Vec3 a0, a1, b0, b1;
+  capsule_segment(a, a0, a1);
+  capsule_segment(b, b0, b1);
+  const double reach = a.shape->radius + b.shape->radius + a.margin + b.margin;
+  return within(segment_segment_distance_sq(a0, a1, b0, b1), reach);
+}
+
+bool sphere_box(const PlacedShape& s, const PlacedShape& box) noexcept {
+  const Vec3 q = box.pose.R.transpose() * (s.pose.t - box.pose.t);
+  const double reach = s.shape->radius + s.margin + box.margin;
+  return within(point_box_dist_sq(q, box.shape->half_extents), reach);
+}
+
+bool sphere_cylinder(const PlacedShape& s, const PlacedShape& cyl) noexcept {
+  const Vec3 q = cyl.pose.R.transpose() * (s.pose.t - cyl.pose.t);
+  const double reach = s.shape->radius + s.margin + cyl.margin;
+  return within(point_cylinder_dist_sq(q, cyl.shape->radius, cyl.shape->half_length), reach);
+}
+
+int vertex_count(const Shape& shape) noexcept {
+  return shape.vertex_count < kMaxHullVertices ? shape.vertex_count : kMaxHullVertices;
+}
+
+}  // namespace
+
+BoundingSphere bounding_sphere(const Shape& shape) noexcept {
+  BoundingSphere b;
+  switch (shape.type) {
+    case ShapeType::Sphere: b.radius = shape.radius; break;
+    case ShapeType::Capsule: b.radius = shape.radius + shape.half_length; break;
+    case ShapeType::Cylinder: b.radius = std::sqrt(shape.radius * shape.radius + shape.half_length * shape.half_length); break;
+    case ShapeType::Box: b.radius = shape.half_extents.norm(); break;
+    case ShapeType::Convex: {
+      // Centred on the vertex centroid: not the smallest sphere, but an
+      // interior point of the hull, which MPR needs as its centre.
+      const int n = vertex_count(shape);
+      if (n <= 0) break;
+      Vec3 sum = Vec3::Zero();
+      for (int i = 0; i < n; ++i) sum += shape.vertices[static_cast<std::size_t>(i)];
+      b.center = sum / static_cast<double>(n);
+      double r_sq = 0.0;
+      for (int i = 0; i < n; ++i) {
+        const double d = (shape.vertices[static_cast<std::size_t>(i)] - b.center).squaredNorm();
+        if (d > r_sq) r_sq = d;
+      }
+      b.radius = std::sqrt(r_sq);
+      break;
+    }
+  }
+  return b;
+}
+
+double segment_segment_distance_sq(const Vec3& p0, const Vec3& p1, const Vec3& q0, const Vec3& q1) noexcept {
+  // The minimum of |p(s) - q(t)|^2 over [0,1]^2 is the interior critical
+  // point or lies on an edge of the square; an edge minimum is an endpoint's
+  // distance to the other segment. Taking the smallest of these candidates
+  // (each the distance of two real points on the segments) stays exact for
+  // parallel and zero-length segments, where the critical point is undefined.
+  double best = point_segment_dist_sq(p0, q0, q1);
+  const double cand[3] = {point_segment_dist_sq(p1, q0, q1), point_segment_dist_sq(q0, p0, p1),
+                          point_segment_dist_sq(q1, p0, p1)};
+  for (double c : cand) best = c < best ? c : best;
+
+  const Vec3 d1 = p1 - p0;
+  const Vec3 d2 = q1 - q0;
+  const Vec3 r = p0 - q0;
+  const double a = d1.squaredNorm();
+  const double e = d2.squaredNorm();
+  const double b = d1.dot(d2);
+  const double c = d1.dot(r);
+  const double f = d2.dot(r);
+  const double denom = a * e - b * b;  // >= 0; 0 when parallel or degenerate
+  if (denom > 0.0) {
+    const double s = clamp01((b * f - c * e) / denom);
+    const double t = clamp01((a * f - b * c) / denom);
+    const double inner = (p0 + s * d1 - q0 - t * d2).squaredNorm();
+    best = inner < best ? inner : best;
+  }
+  return best;
+}
+
+bool shapes_intersect(const PlacedShape& a, const PlacedShape& b, CollisionStats* stats) noexcept {
+  return shapes_intersect(a, b, CcdSettings{}, stats);
+}
+
+bool shapes_intersect(const PlacedShape& a_in, const PlacedShape& b_in, const CcdSettings& settings,
+                      CollisionStats* stats) noexcept {
+  if (stats != nullptr) ++stats->tests;
+  if (a_in.shape == nullptr || b_in.shape == nullptr) return false;
+  // An empty hull is the empty set.
+  if ((a_in.shape->type == ShapeType::Convex && vertex_count(*a_in.shape) <= 0) ||
+      (b_in.shape->type == ShapeType::Convex && vertex_count(*b_in.shape) <= 0)) {
+    return false;
+  }
+  // One order per pair type: a's type <= b's type.
+  const bool swap = static_cast<int>(a_in.shape->type) > static_cast<int>(b_in.shape->type);
+  const PlacedShape& a = swap ? b_in : a_in;
+  const PlacedShape& b = swap ? a_in : b_in;
+
+  const BoundingSphere ba = bounding_sphere(*a.shape);
+  const BoundingSphere bb = bounding_sphere(*b.shape);
+  const double reach = ba.radius + bb.radius + a.margin + b.margin;
+  if ((a.pose.apply(ba.center) - b.pose.apply(bb.center)).squaredNorm() > reach * reach) {
+    if (stats != nullptr) ++stats->bound_rejects;
+    return false;
+  }
+
+  const ShapeType ta = a.shape->type;
+  const ShapeType tb = b.shape->type;
+  bool closed = true;
+  bool hit = false;
+  if (ta == ShapeType::Sphere) {
+    switch (tb) {
+      case ShapeType::Sphere: hit = true; break;  // the bounding spheres are the shapes
+      case ShapeType::Capsule: hit = sphere_capsule(a, b); break;
+      case ShapeType::Cylinder: hit = sphere_cylinder(a, b); break;
+      case ShapeType::Box: hit = sphere_box(a, b); break;
+      case ShapeType::Convex: closed = false; break;
+    }
+  } else if (ta == ShapeType::Capsule && tb == ShapeType::Capsule) {
+    hit = capsule_capsule(a, b);
+  } else {
+    closed = false;
+  }
+  if (closed) {
+    if (stats != nullptr) ++stats->closed_form;
+    return hit;
+  }
+  return detail::ccd_shapes_intersect(a, ba, b, bb, settings, stats);
+}
+
+}  // namespace handplan
