@@ -61,6 +61,7 @@ Status CollisionWorld::init(const RobotModel* robot, const Scene* scene) noexcep
     const RobotShape& sa = robot->shapes[static_cast<std::size_t>(a)];
     if (sa.frame < 0 || sa.frame >= robot->frame_count) return Status::InvalidArgument;
     robot_bounds_[static_cast<std::size_t>(a)] = bounding_sphere(sa.shape);
+    capsule_reach_[static_cast<std::size_t>(a)] = 0.5 * (sa.bound_p1 - sa.bound_p0).norm() + sa.bound_radius;
     for (int b = a + 1; b < robot->shape_count; ++b) {
       const RobotShape& sb = robot->shapes[static_cast<std::size_t>(b)];
       if (sa.frame == sb.frame || frames_allowed(*robot, sa.frame, sb.frame)) continue;
@@ -91,27 +92,42 @@ Status CollisionWorld::set_scene(const Scene* scene) noexcept {
   return Status::Ok;
 }
 
-bool CollisionWorld::pair_free(int a, int b, const FramePoses& poses) noexcept {
-  const RobotShape& sa = robot_->shapes[static_cast<std::size_t>(a)];
-  const RobotShape& sb = robot_->shapes[static_cast<std::size_t>(b)];
-  const Pose& fa = poses.world[static_cast<std::size_t>(sa.frame)];
-  const Pose& fb = poses.world[static_cast<std::size_t>(sb.frame)];
-  // Broad phase: the two bounding capsules.
-  const double reach = sa.bound_radius + sb.bound_radius;
-  if (segment_segment_distance_sq(fa.apply(sa.bound_p0), fa.apply(sa.bound_p1), fb.apply(sb.bound_p0),
-                                  fb.apply(sb.bound_p1)) > reach * reach) {
+void CollisionWorld::place_shapes(const FramePoses& poses) noexcept {
+  for (int a = 0; a < robot_->shape_count; ++a) {
+    const auto i = static_cast<std::size_t>(a);
+    const RobotShape& rs = robot_->shapes[i];
+    const Pose& frame = poses.world[static_cast<std::size_t>(rs.frame)];
+    shape_world_[i] = frame * rs.shape.local;
+    bound_w0_[i] = frame.apply(rs.bound_p0);
+    bound_w1_[i] = frame.apply(rs.bound_p1);
+  }
+}
+
+bool CollisionWorld::pair_free(int a, int b) noexcept {
+  const auto ia = static_cast<std::size_t>(a), ib = static_cast<std::size_t>(b);
+  const RobotShape& sa = robot_->shapes[ia];
+  const RobotShape& sb = robot_->shapes[ib];
+  // Broad phase: the capsules' bounding spheres, then the capsules themselves.
+  const double sphere_reach = capsule_reach_[ia] + capsule_reach_[ib];
+  if ((0.5 * (bound_w0_[ia] + bound_w1_[ia]) - 0.5 * (bound_w0_[ib] + bound_w1_[ib])).squaredNorm() >
+      sphere_reach * sphere_reach) {
     ++stats.bound_rejects;
     return true;
   }
-  const PlacedShape pa{&sa.shape, fa * sa.shape.local, 0.0};
-  const PlacedShape pb{&sb.shape, fb * sb.shape.local, 0.0};
+  const double reach = sa.bound_radius + sb.bound_radius;
+  if (segment_segment_distance_sq(bound_w0_[ia], bound_w1_[ia], bound_w0_[ib], bound_w1_[ib]) > reach * reach) {
+    ++stats.bound_rejects;
+    return true;
+  }
+  const PlacedShape pa{&sa.shape, shape_world_[ia], 0.0};
+  const PlacedShape pb{&sb.shape, shape_world_[ib], 0.0};
   return !shapes_intersect(pa, pb, &stats);
 }
 
-bool CollisionWorld::hand_self_free(const FramePoses& poses, Contact* contact) noexcept {
+bool CollisionWorld::hand_self_placed(Contact* contact) noexcept {
   for (int i = 0; i < hand_pair_count_; ++i) {
     const ShapePair& p = hand_pairs_[static_cast<std::size_t>(i)];
-    if (!pair_free(p.a, p.b, poses)) {
+    if (!pair_free(p.a, p.b)) {
       if (contact != nullptr) *contact = Contact{ContactKind::Self, p.a, p.b};
       return false;
     }
@@ -119,10 +135,10 @@ bool CollisionWorld::hand_self_free(const FramePoses& poses, Contact* contact) n
   return true;
 }
 
-bool CollisionWorld::arm_self_free(const FramePoses& poses, Contact* contact) noexcept {
+bool CollisionWorld::arm_self_placed(Contact* contact) noexcept {
   for (int i = 0; i < arm_pair_count_; ++i) {
     const ShapePair& p = arm_pairs_[static_cast<std::size_t>(i)];
-    if (!pair_free(p.a, p.b, poses)) {
+    if (!pair_free(p.a, p.b)) {
       if (contact != nullptr) *contact = Contact{ContactKind::Self, p.a, p.b};
       return false;
     }
@@ -130,22 +146,20 @@ bool CollisionWorld::arm_self_free(const FramePoses& poses, Contact* contact) no
   return true;
 }
 
-bool CollisionWorld::scene_free(const FramePoses& poses, Contact* contact) noexcept {
+bool CollisionWorld::scene_placed(Contact* contact) noexcept {
   const double pad = robot_->scene_padding;
   for (int a = 0; a < robot_->shape_count; ++a) {
-    const RobotShape& sa = robot_->shapes[static_cast<std::size_t>(a)];
-    const Pose& fa = poses.world[static_cast<std::size_t>(sa.frame)];
-    const Vec3 p0 = fa.apply(sa.bound_p0);
-    const Vec3 p1 = fa.apply(sa.bound_p1);
+    const auto ia = static_cast<std::size_t>(a);
+    const RobotShape& sa = robot_->shapes[ia];
     for (int o = 0; o < scene_->count; ++o) {
       const BoundingSphere& ob = obstacle_bounds_[static_cast<std::size_t>(o)];
       const double reach = sa.bound_radius + pad + ob.radius;
-      if (point_segment_distance_sq(ob.center, p0, p1) > reach * reach) {
+      if (point_segment_distance_sq(ob.center, bound_w0_[ia], bound_w1_[ia]) > reach * reach) {
         ++stats.bound_rejects;
         continue;
       }
       const Obstacle& obstacle = scene_->obstacles[static_cast<std::size_t>(o)];
-      const PlacedShape pa{&sa.shape, fa * sa.shape.local, pad};
+      const PlacedShape pa{&sa.shape, shape_world_[ia], pad};
       const PlacedShape pb{&obstacle.shape, obstacle.shape.local, 0.0};
       if (shapes_intersect(pa, pb, &stats)) {
         if (contact != nullptr) *contact = Contact{ContactKind::Scene, a, o};
@@ -156,11 +170,31 @@ bool CollisionWorld::scene_free(const FramePoses& poses, Contact* contact) noexc
   return true;
 }
 
+bool CollisionWorld::hand_self_free(const FramePoses& poses, Contact* contact) noexcept {
+  place_shapes(poses);
+  return hand_self_placed(contact);
+}
+
+bool CollisionWorld::arm_self_free(const FramePoses& poses, Contact* contact) noexcept {
+  place_shapes(poses);
+  return arm_self_placed(contact);
+}
+
+bool CollisionWorld::scene_free(const FramePoses& poses, Contact* contact) noexcept {
+  place_shapes(poses);
+  return scene_placed(contact);
+}
+
+bool CollisionWorld::poses_free(const FramePoses& poses, bool check_hand_self, Contact* contact) noexcept {
+  place_shapes(poses);
+  return (!check_hand_self || hand_self_placed(contact)) && arm_self_placed(contact) && scene_placed(contact);
+}
+
 bool CollisionWorld::config_free(const DofVector& q, Contact* contact) noexcept {
   ++checks;
   if (contact != nullptr) *contact = Contact{};
   forward_kinematics(*robot_, q, poses_);
-  return hand_self_free(poses_, contact) && arm_self_free(poses_, contact) && scene_free(poses_, contact);
+  return poses_free(poses_, true, contact);
 }
 
 }  // namespace handplan

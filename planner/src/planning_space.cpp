@@ -135,9 +135,12 @@ bool ConfigChecker::valid(const DofVector& x, Rejection* why, Contact* contact, 
   forward_kinematics(space_.robot(), q_, poses_);
   ++world_.checks;
   if (hand_self_known == 0) return reject(Rejection::HandSelf);
-  if (hand_self_known < 0 && !world_.hand_self_free(poses_, c)) return reject(Rejection::HandSelf);
-  if (!world_.arm_self_free(poses_, c)) return reject(Rejection::ArmSelf);
-  if (!world_.scene_free(poses_, c)) return reject(Rejection::Scene);
+  if (!world_.poses_free(poses_, hand_self_known < 0, c)) {
+    if (c->kind == ContactKind::Scene) return reject(Rejection::Scene);
+    const RobotModel& r = space_.robot();
+    const bool hand_pair = r.shapes[static_cast<std::size_t>(c->a)].hand && r.shapes[static_cast<std::size_t>(c->b)].hand;
+    return reject(hand_pair ? Rejection::HandSelf : Rejection::ArmSelf);
+  }
   if (why != nullptr) *why = Rejection::None;
   return true;
 }

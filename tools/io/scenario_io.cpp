@@ -124,6 +124,9 @@ void read_planner(JsonObject& p, ScenarioFile& s) {
   pp.smoothing = p.boolean_or("smoothing", pp.smoothing);
   pp.smoothing_attempts = static_cast<int>(p.integer_or("smoothing_attempts", pp.smoothing_attempts));
   pp.max_checks = p.integer_or("max_checks", 0);
+  if (pp.max_checks < 0) p.fail("max_checks", "a non-negative check budget (0: unlimited)");
+  pp.max_dimension = static_cast<int>(p.integer_or("max_dimension", 0));
+  if (pp.max_dimension < 0) p.fail("max_dimension", "a non-negative dimension cap (0: all H)");
   p.reject_unknown_keys();
 }
 

@@ -59,6 +59,9 @@ class CollisionWorld {
 
   // Everything: forward kinematics, then self and scene checks.
   bool config_free(const DofVector& q, Contact* contact = nullptr) noexcept;
+  // Everything on poses computed by forward_kinematics(); the hand's self pairs
+  // only when check_hand_self (a caller that knows the verdict skips them).
+  bool poses_free(const FramePoses& poses, bool check_hand_self, Contact* contact = nullptr) noexcept;
   // The parts, on poses computed by forward_kinematics().
   bool hand_self_free(const FramePoses& poses, Contact* contact = nullptr) noexcept;
   bool arm_self_free(const FramePoses& poses, Contact* contact = nullptr) noexcept;
@@ -75,7 +78,12 @@ class CollisionWorld {
   std::uint64_t checks = 0;      // config_free calls
 
  private:
-  bool pair_free(int sa, int sb, const FramePoses& poses) noexcept;
+  // World pose of every shape and its broad-phase capsule, once per check.
+  void place_shapes(const FramePoses& poses) noexcept;
+  bool pair_free(int sa, int sb) noexcept;
+  bool hand_self_placed(Contact* contact) noexcept;
+  bool arm_self_placed(Contact* contact) noexcept;
+  bool scene_placed(Contact* contact) noexcept;
 
   const RobotModel* robot_ = nullptr;
   const Scene* scene_ = nullptr;
@@ -86,6 +94,10 @@ class CollisionWorld {
   std::array<ShapePair, kMaxSelfPairs> arm_pairs_{};
   std::array<BoundingSphere, kMaxRobotShapes> robot_bounds_{};    // in shape frames
   std::array<BoundingSphere, kMaxObstacles> obstacle_bounds_{};   // in the world
+  std::array<double, kMaxRobotShapes> capsule_reach_{};           // half length + radius of each bound capsule
+  // Per check: shape poses and bound capsules in the world.
+  std::array<Pose, kMaxRobotShapes> shape_world_{};
+  std::array<Vec3, kMaxRobotShapes> bound_w0_{}, bound_w1_{};
   FramePoses poses_;
 };
 

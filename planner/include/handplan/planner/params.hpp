@@ -28,8 +28,9 @@ struct PlannerParams {
   EdgeMode mode = EdgeMode::Lazy;
   PmdOrdering ordering = PmdOrdering::ByProjection;
   bool smoothing = true;
-  int smoothing_attempts = 50;
+  int smoothing_attempts = 5;  // few: each costs a long segment check (docs/PLANNER.md)
   std::int64_t max_checks = 0;  // collision-check budget; 0 = unlimited
+  int max_dimension = 0;        // FIND PATH stops after this j; 0 = H (the paper: all of them)
   // Full-space baselines (prm_planner.hpp, rrt_connect.hpp); FIND PATH ignores these.
   double prm_radius = 0.0;      // PRM: longest edge tried (normalized units); 0 = no limit, k nearest only
   int prm_batch = 50;           // PRM: nodes added between two searches

@@ -420,7 +420,10 @@ Status PmdPlanner<MaxNodes, MaxEdges>::search_unit(PlanResult& result) noexcept 
     phase_ = Phase::Done;
     return Status::Ok;
   }
-  if (j_ >= checker_.space().hand_dims()) {
+  const int last = req_.params.max_dimension > 0 && req_.params.max_dimension < checker_.space().hand_dims()
+                       ? req_.params.max_dimension
+                       : checker_.space().hand_dims();
+  if (j_ >= last) {
     phase_ = Phase::Done;
     return Status::Ok;
   }
