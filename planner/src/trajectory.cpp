@@ -90,7 +90,10 @@ void locate(const TrajectoryView& traj, double t, int hint, int* segment, PathSt
   const int i = find_segment(traj, t, hint);
   const SegmentProfile& p = traj.segments[i];
   *segment = i;
-  *state = evaluate_profile(p, t - p.start);
+  // At (or past) the segment's end: exactly its end state. start + duration
+  // and the next start can differ in the last bit; the next start rules.
+  const double end = i + 2 < traj.waypoint_count ? traj.segments[i + 1].start : traj.duration;
+  *state = evaluate_profile(p, t >= end ? p.duration : t - p.start);
 }
 
 void fill_sample(const TrajectoryView& traj, double t, int segment, const PathState& s,

@@ -166,7 +166,7 @@ HalStatus MockDriver::transition(Transition t) noexcept {
       // A fresh configuration: the drive's latched faults clear, the encoder
       // is re-referenced. Not while the power is cut or the bus is down.
       if (robot_->estop_) return HalStatus::EStop;
-      if (robot_->comm_lost()) return HalStatus::DriverFault;
+      if (robot_->comm_lost(device_)) return HalStatus::DriverFault;
       robot_->reset_drive_faults(device_);
       host_faults_ = 0;
       command_flags_ = {};
@@ -175,7 +175,7 @@ HalStatus MockDriver::transition(Transition t) noexcept {
       break;
     case Transition::Activate:
       if (robot_->estop_) return HalStatus::EStop;
-      if (robot_->comm_lost() || (robot_->dev(device_).drive_faults & hal::kLatchedFaults) != 0) {
+      if (robot_->comm_lost(device_) || (robot_->dev(device_).drive_faults & hal::kLatchedFaults) != 0) {
         return HalStatus::DriverFault;
       }
       robot_->enable_drive(device_);
@@ -197,7 +197,7 @@ HalStatus MockDriver::read_measurement(Measurement* out) noexcept {
   const MockRobot::DriveState& d = robot_->dev(device_);
   const std::int64_t now = robot_->clock_.cycles();
   bool fresh = false;
-  if (!robot_->comm_lost()) {
+  if (!robot_->comm_lost(device_)) {
     const std::int64_t m = std::max<std::int64_t>(0, now - config_->state_latency);
     const std::size_t s = slot(m);
     if (d.state_cycle[s] == m && d.states[s].present) {
@@ -237,7 +237,7 @@ HalStatus MockDriver::check_writable() const noexcept {
 HalStatus MockDriver::submit(const Setpoint& sp, const FaultFlags* joint_flags, HalStatus validation) noexcept {
   for (int j = 0; j < config_->joint_count; ++j) command_flags_[idx(j)] = joint_flags[j] & hal::kCommandFaults;
   if (validation != HalStatus::Ok) return validation;  // rejected: the drive holds its last setpoint
-  if (robot_->comm_lost()) return HalStatus::NoReply;   // the frame is dropped on the bus
+  if (robot_->comm_lost(device_)) return HalStatus::NoReply;   // the frame is dropped on the bus
   MockRobot::DriveState& d = robot_->dev(device_);
   const std::int64_t now = robot_->clock_.cycles();
   d.commands[slot(now)] = sp;
@@ -340,7 +340,6 @@ Status MockRobot::init(const MockConfig& config, const RobotModel* robot, const 
   clock_ = SimClock(static_cast<std::int64_t>(std::llround(config.period * 1e9)));
   estop_ = false;
   estop_until_ = 0;
-  comm_lost_until_ = 0;
   pending_count_ = 0;
   contact_ = Contact{};
   contact_cycle_ = -1;
@@ -369,6 +368,8 @@ Status MockRobot::init(const MockConfig& config, const RobotModel* robot, const 
     s.command_cycle.fill(-1);
     s.state_cycle.fill(-1);
     s.corrupt_pending = false;
+    s.comm_lost_from = 0;
+    s.comm_lost_until = 0;
     for (int j = 0; j < dc.joint_count; ++j) {
       ServoState& sv = s.servo[idx(j)];
       sv.position = initial[first + j];
@@ -456,8 +457,8 @@ void MockRobot::clear_injections() noexcept {
   pending_count_ = 0;
   estop_ = false;
   estop_until_ = 0;
-  comm_lost_until_ = 0;
   for (DriveState* s : {&arm_, &hand_}) {
+    s->comm_lost_until = 0;
     for (auto& sv : s->servo) sv.stuck = false;
     s->current_until = {};
     s->corrupt_pending = false;
@@ -477,7 +478,9 @@ void MockRobot::apply_injections() noexcept {
     const std::size_t j = idx(f.joint);
     switch (f.kind) {
       case FaultKind::CommLoss:
-        comm_lost_until_ = std::max(comm_lost_until_, now + f.duration);
+        // Frames in flight are lost: from the next cycle's read and write on.
+        if (!comm_lost(f.device)) s.comm_lost_from = now + 1;
+        s.comm_lost_until = std::max(s.comm_lost_until, now + 1 + f.duration);
         break;
       case FaultKind::StuckJoint:
         s.servo[j].stuck = true;

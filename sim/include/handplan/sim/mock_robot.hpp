@@ -32,7 +32,7 @@ enum class Device : std::uint8_t { Arm = 0, Hand = 1 };
 const char* device_name(Device d) noexcept;
 
 enum class FaultKind : std::uint8_t {
-  CommLoss,        // the bus drops every frame both ways for `duration` cycles
+  CommLoss,        // the device's bus drops every frame both ways for `duration` cycles
   StuckJoint,      // `joint` blocks mechanically for `duration` cycles (0 = until cleared)
   EncoderJump,     // `joint`'s encoder reading jumps by `magnitude` rad, and stays off
   OverCurrent,     // `joint`'s motor current reads `magnitude` A for `duration` cycles
@@ -45,6 +45,10 @@ const char* fault_kind_name(FaultKind k) noexcept;
 // The fault bit each kind is reported with.
 hal::Fault reported_fault(FaultKind k) noexcept;
 
+// An injection with at_cycle = c is applied by the step() that starts at
+// clock cycle c (after that cycle's read and write): the host sees its
+// effects from the read of cycle c + 1 on; CorruptCommand hits the first
+// write after that step.
 struct FaultInjection {
   FaultKind kind = FaultKind::CommLoss;
   Device device = Device::Arm;   // ignored for EStop (it stops everything)
@@ -63,7 +67,7 @@ struct DeviceConfig {
                                  // (armed by the first command that arrives after activation)
   int comm_timeout_cycles = 10;  // the host faults (CommLost) after this many cycles without a reply
   int stall_cycles = 20;         // stall: error > stall_window and |v| < stall_velocity this long
-  double stall_window = 0.05;    // rad
+  double stall_window = 0.02;    // rad
   double stall_velocity = 0.01;  // rad/s
   double encoder_jump_factor = 2.0;  // a reading may change by at most factor * v_max * period
 };
@@ -219,6 +223,8 @@ class MockRobot {
     std::array<MockDriver::Measurement, kMaxLatencyCycles + 1> states{};
     std::array<std::int64_t, kMaxLatencyCycles + 1> command_cycle{};
     std::array<std::int64_t, kMaxLatencyCycles + 1> state_cycle{};
+    std::int64_t comm_lost_from = 0;      // the bus to this device drops frames in [from, until)
+    std::int64_t comm_lost_until = 0;
     bool corrupt_pending = false;
     int corrupt_joint = 0;
     double corrupt_value = 0.0;
@@ -227,7 +233,10 @@ class MockRobot {
   DriveState& dev(Device d) noexcept { return d == Device::Arm ? arm_ : hand_; }
   const DriveState& dev(Device d) const noexcept { return d == Device::Arm ? arm_ : hand_; }
   const DeviceConfig& dev_config(Device d) const noexcept { return d == Device::Arm ? config_.arm : config_.hand; }
-  bool comm_lost() const noexcept { return clock_.cycles() < comm_lost_until_; }
+  bool comm_lost(Device d) const noexcept {
+    const DriveState& s = dev(d);
+    return clock_.cycles() >= s.comm_lost_from && clock_.cycles() < s.comm_lost_until;
+  }
 
   void apply_injections() noexcept;
   void step_device(Device d) noexcept;
@@ -247,7 +256,6 @@ class MockRobot {
   MockHandDriver hand_driver_;
   bool estop_ = false;
   std::int64_t estop_until_ = 0;      // -1 = until cleared
-  std::int64_t comm_lost_until_ = 0;
   std::array<FaultInjection, kMaxInjections> pending_{};
   int pending_count_ = 0;
   // Contact detection on a copy of the robot (padding 0) and the scene.
