@@ -41,7 +41,9 @@ void servo_substep(const ServoParams& p, ServoDrive drive, double setpoint, doub
   }
   const double a = std::clamp((tau - p.friction * v) / p.inertia, -lim.acceleration, lim.acceleration);
   double v_new = std::clamp(v + a * h, -lim.velocity, lim.velocity);
-  if (drive == ServoDrive::Brake && v * v_new < 0.0) v_new = 0.0;  // a brake does not reverse
+  // A brake does not reverse, and holds once it has stopped (exactly 0: no
+  // creeping residue of the rounding).
+  if (drive == ServoDrive::Brake && (v * v_new < 0.0 || std::fabs(v) <= lim.acceleration * h)) v_new = 0.0;
   double q_new = s.position + v_new * h;
   s.hit_stop = false;
   if (q_new < lim.lower) {
