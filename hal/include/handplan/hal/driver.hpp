@@ -31,12 +31,14 @@ struct DriverTable {
   using StateType = State;
   using CommandType = Command;
 
+  // Not noexcept-typed, so functions declared in C headers can be bound too
+  // (the core is built without exceptions either way).
   void* self = nullptr;
-  HalStatus (*transition)(void* self, Transition t) noexcept = nullptr;
-  LifecycleState (*lifecycle)(const void* self) noexcept = nullptr;
-  HalStatus (*info)(const void* self, DeviceInfo* out) noexcept = nullptr;
-  HalStatus (*read)(void* self, State* out) noexcept = nullptr;
-  HalStatus (*write)(void* self, const Command* cmd) noexcept = nullptr;
+  HalStatus (*transition)(void* self, Transition t) = nullptr;
+  LifecycleState (*lifecycle)(const void* self) = nullptr;
+  HalStatus (*info)(const void* self, DeviceInfo* out) = nullptr;
+  HalStatus (*read)(void* self, State* out) = nullptr;
+  HalStatus (*write)(void* self, const Command* cmd) = nullptr;
 
   bool valid() const noexcept {
     return self != nullptr && transition != nullptr && lifecycle != nullptr && info != nullptr &&
@@ -67,7 +69,7 @@ HandDriverTable make_hand_driver_table(Driver& d) noexcept { return make_driver_
 // The e-stop input (a safety relay's read-back, a digital input).
 struct EStopInput {
   void* self = nullptr;
-  HalStatus (*read)(void* self, bool* pressed) noexcept = nullptr;
+  HalStatus (*read)(void* self, bool* pressed) = nullptr;
   bool valid() const noexcept { return self != nullptr && read != nullptr; }
 };
 
