@@ -484,9 +484,11 @@ TEST_CASE("samples of a collision-free path are collision-free (sah_arm3, synthe
     o.shape.local.t = centres[i];
   }
   // The planner's padded check validates the path; the samples are checked
-  // against the real (unpadded) surfaces. A validation step that moves no
-  // point of the robot by more than the padding makes the padded check of
-  // the steps cover the whole segment.
+  // against the real (unpadded) scene surfaces. A validation step that moves
+  // no point of the robot by more than the padding makes the padded check of
+  // the steps cover the whole segment against the scene. Self pairs are
+  // checked alike in both worlds (the arm's against the hand at validation
+  // steps of 0.25 mrad, four times finer than the arm's 1 mrad per sample).
   REQUIRE(robot->scene_padding > 0.0);
   RobotModel unpadded = *robot;
   unpadded.scene_padding = 0.0;
@@ -494,7 +496,7 @@ TEST_CASE("samples of a collision-free path are collision-free (sah_arm3, synthe
   REQUIRE(padded_world.init(robot.get(), &scene) == Status::Ok);
   REQUIRE(real_world.init(&unpadded, &scene) == Status::Ok);
   const double reach = 1.0;  // m: a generous bound on any robot point's distance from a joint axis
-  const double step = 0.5 * robot->scene_padding / reach;  // rad, max joint change per validation step
+  const double step = std::min(0.5 * robot->scene_padding / reach, 2.5e-4);  // rad, max joint change per validation step
 
   Rng rng(test::sweep_seed(23));
   auto traj = std::make_unique<Trajectory<8>>();
@@ -503,12 +505,13 @@ TEST_CASE("samples of a collision-free path are collision-free (sah_arm3, synthe
     std::vector<DofVector> wps;
     bool ok = true;
     for (int i = 0; i < 4 && ok; ++i) {
-      // The arm anywhere in its range; the hand open and slightly flexed,
-      // away from the tight self-collisions of the fingers.
+      // The arm anywhere in its range; the hand in one open posture, slightly
+      // flexed, away from the tight self-collisions of the fingers (the hand
+      // pairs' verdict is then the same all along the path).
       DofVector q = random_config(*robot, rng);
       for (int h = 0; h < kHandDofs; ++h) {
         const DofModel& d = robot->dofs[static_cast<std::size_t>(robot->arm_dofs + h)];
-        q[robot->arm_dofs + h] = d.lower + rng.uniform(0.1, 0.2) * (d.upper - d.lower);
+        q[robot->arm_dofs + h] = d.lower + 0.15 * (d.upper - d.lower);
       }
       if (!padded_world.config_free(q)) {
         ok = false;

@@ -57,7 +57,7 @@ inline DofVector rest_posture(const RobotModel& robot) {
   return q;
 }
 
-// A mock on the real robot, noise off unless asked, no scene.
+// A mock on the real robot: noise and contact checks off unless asked, no scene.
 struct Rig {
   std::unique_ptr<RobotModel> robot;
   std::unique_ptr<Scene> scene;
@@ -66,10 +66,14 @@ struct Rig {
   DofVector start;
 };
 
+// Noise off, and no contact checks: the tests of the dynamics move single
+// joints far, which can bring the fingers' hulls together; the contact tests
+// switch the check on.
 inline sim::MockConfig quiet_config(const RobotModel& robot) {
   sim::MockConfig c;
   REQUIRE(sim::default_mock_config(robot, &c) == Status::Ok);
   c.noise = false;
+  c.contact_check_every = 0;
   return c;
 }
 

@@ -599,7 +599,7 @@ TEST_CASE("contact: driving the arm into an obstacle is detected through the col
   scene.obstacles[0].shape.local.t = poses.world[static_cast<std::size_t>(palm)].apply(Vec3(0.125, 0.0, 0.0));
   for (bool into : {false, true}) {
     CAPTURE(into);
-    auto rig = test::make_rig([](sim::MockConfig&) {}, &scene);
+    auto rig = test::make_rig([](sim::MockConfig& c) { c.contact_check_every = 1; }, &scene);
     sim::MockRobot& m = *rig.mock;
     test::activate(m);
     hal::RobotCommand cmd;

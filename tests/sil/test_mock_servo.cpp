@@ -350,7 +350,12 @@ TEST_CASE("no allocation in read, write and step (contact checks included)") {
   scene.obstacles[0].shape.type = ShapeType::Sphere;
   scene.obstacles[0].shape.radius = 0.05;
   scene.obstacles[0].shape.local.t = Vec3(0.0, -0.5, 0.1);
-  auto rig = test::make_rig([](sim::MockConfig& c) { c.noise = true; }, &scene);
+  auto rig = test::make_rig(
+      [](sim::MockConfig& c) {
+        c.noise = true;
+        c.contact_check_every = 1;
+      },
+      &scene);
   sim::MockRobot& m = *rig.mock;
   hal::RobotHal hal = m.robot_hal();
   REQUIRE(hal::robot_transition(hal, hal::Transition::Configure) == HalStatus::Ok);
