@@ -75,6 +75,14 @@ int vertex_count(const Shape& shape) noexcept {
 
 }  // namespace
 
+void finalize_shape(Shape& shape) noexcept {
+  shape.hull_radius = -1.0;
+  if (shape.type != ShapeType::Convex) return;
+  const BoundingSphere b = bounding_sphere(shape);
+  shape.hull_center = b.center;
+  shape.hull_radius = b.radius;
+}
+
 BoundingSphere bounding_sphere(const Shape& shape) noexcept {
   BoundingSphere b;
   switch (shape.type) {
@@ -83,6 +91,11 @@ BoundingSphere bounding_sphere(const Shape& shape) noexcept {
     case ShapeType::Cylinder: b.radius = std::sqrt(shape.radius * shape.radius + shape.half_length * shape.half_length); break;
     case ShapeType::Box: b.radius = shape.half_extents.norm(); break;
     case ShapeType::Convex: {
+      if (shape.hull_radius >= 0.0) {
+        b.center = shape.hull_center;
+        b.radius = shape.hull_radius;
+        break;
+      }
       // Centred on the vertex centroid: not the smallest sphere, but an
       // interior point of the hull, which MPR needs as its centre.
       const int n = vertex_count(shape);

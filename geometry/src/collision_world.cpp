@@ -88,6 +88,26 @@ Status CollisionWorld::set_scene(const Scene* scene) noexcept {
     BoundingSphere b = bounding_sphere(s);
     b.center = s.local.apply(b.center);
     obstacle_bounds_[static_cast<std::size_t>(i)] = b;
+    // The obstacle's box in its own frame: the second broad-phase test, tight
+    // for the large flat shapes (a floor) whose bounding sphere says little.
+    Vec3 lo = Vec3::Zero(), hi = Vec3::Zero();
+    switch (s.type) {
+      case ShapeType::Sphere: hi = Vec3::Constant(s.radius); break;
+      case ShapeType::Capsule: hi = Vec3(s.radius, s.radius, s.half_length + s.radius); break;
+      case ShapeType::Cylinder: hi = Vec3(s.radius, s.radius, s.half_length); break;
+      case ShapeType::Box: hi = s.half_extents; break;
+      case ShapeType::Convex:
+        lo = Vec3::Constant(1e300);
+        hi = Vec3::Constant(-1e300);
+        for (int v = 0; v < s.vertex_count; ++v) {
+          lo = lo.cwiseMin(s.vertices[static_cast<std::size_t>(v)]);
+          hi = hi.cwiseMax(s.vertices[static_cast<std::size_t>(v)]);
+        }
+        break;
+    }
+    if (s.type != ShapeType::Convex) lo = -hi;
+    obstacle_box_center_[static_cast<std::size_t>(i)] = 0.5 * (lo + hi);
+    obstacle_box_half_[static_cast<std::size_t>(i)] = 0.5 * (hi - lo);
   }
   return Status::Ok;
 }
@@ -107,19 +127,21 @@ bool CollisionWorld::pair_free(int a, int b) noexcept {
   const auto ia = static_cast<std::size_t>(a), ib = static_cast<std::size_t>(b);
   const RobotShape& sa = robot_->shapes[ia];
   const RobotShape& sb = robot_->shapes[ib];
+  // Self pairs keep a small clearance (robot.self_padding) between the planner's samples.
+  const double pad = robot_->self_padding;
   // Broad phase: the capsules' bounding spheres, then the capsules themselves.
-  const double sphere_reach = capsule_reach_[ia] + capsule_reach_[ib];
+  const double sphere_reach = capsule_reach_[ia] + capsule_reach_[ib] + pad;
   if ((0.5 * (bound_w0_[ia] + bound_w1_[ia]) - 0.5 * (bound_w0_[ib] + bound_w1_[ib])).squaredNorm() >
       sphere_reach * sphere_reach) {
     ++stats.bound_rejects;
     return true;
   }
-  const double reach = sa.bound_radius + sb.bound_radius;
+  const double reach = sa.bound_radius + sb.bound_radius + pad;
   if (segment_segment_distance_sq(bound_w0_[ia], bound_w1_[ia], bound_w0_[ib], bound_w1_[ib]) > reach * reach) {
     ++stats.bound_rejects;
     return true;
   }
-  const PlacedShape pa{&sa.shape, shape_world_[ia], 0.0};
+  const PlacedShape pa{&sa.shape, shape_world_[ia], pad};
   const PlacedShape pb{&sb.shape, shape_world_[ib], 0.0};
   return !shapes_intersect(pa, pb, &stats);
 }
@@ -159,6 +181,17 @@ bool CollisionWorld::scene_placed(Contact* contact) noexcept {
         continue;
       }
       const Obstacle& obstacle = scene_->obstacles[static_cast<std::size_t>(o)];
+      {
+        // The bound capsule's box in the obstacle's frame against the obstacle's box.
+        const Pose& op = obstacle.shape.local;
+        const Vec3 a0 = op.R.transpose() * (bound_w0_[ia] - op.t) - obstacle_box_center_[static_cast<std::size_t>(o)];
+        const Vec3 a1 = op.R.transpose() * (bound_w1_[ia] - op.t) - obstacle_box_center_[static_cast<std::size_t>(o)];
+        const Vec3 grow = Vec3::Constant(sa.bound_radius + pad) + obstacle_box_half_[static_cast<std::size_t>(o)];
+        if ((a0.cwiseMin(a1).array() > grow.array()).any() || (a0.cwiseMax(a1).array() < -grow.array()).any()) {
+          ++stats.bound_rejects;
+          continue;
+        }
+      }
       const PlacedShape pa{&sa.shape, shape_world_[ia], pad};
       const PlacedShape pb{&obstacle.shape, obstacle.shape.local, 0.0};
       if (shapes_intersect(pa, pb, &stats)) {

@@ -402,6 +402,7 @@ Status MockRobot::init(const MockConfig& config, const RobotModel* robot, const 
   if (robot != nullptr) {
     robot_ = *robot;
     robot_.scene_padding = 0.0;
+    robot_.self_padding = 0.0;  // contact means real touching
     scene_ = scene != nullptr ? *scene : Scene{};
     const Status st = world_.init(&robot_, &scene_);
     if (st != Status::Ok) return st;

@@ -253,6 +253,7 @@ std::unique_ptr<RobotModel> load_robot(const std::string& path, RobotInfo* info_
         for (std::size_t v = 0; v < verts.size(); ++v) {
           rs.shape.vertices[v] = vec3(as_numbers(verts[v], info.geometry_path, where + ".vertices[" + std::to_string(v) + "]", 3));
         }
+        finalize_shape(rs.shape);
         JsonObject cap(piece.at("capsule"), info.geometry_path, where + ".capsule");
         rs.bound_p0 = vec3(cap.numbers("p0", 3));
         rs.bound_p1 = vec3(cap.numbers("p1", 3));
@@ -297,6 +298,9 @@ std::unique_ptr<RobotModel> load_robot(const std::string& path, RobotInfo* info_
   }
   robot->scene_padding = top.number_or("scene_padding", 0.0);
   if (robot->scene_padding < 0.0) top.fail("scene_padding", "a non-negative padding in metres");
+  top.string_or("self_padding_rationale", "");
+  robot->self_padding = top.number_or("self_padding", 0.0);
+  if (robot->self_padding < 0.0) top.fail("self_padding", "a non-negative clearance in metres");
 
   // Shapes on the hand: their frames hang below the hand root.
   int hand_root = -1;

@@ -63,6 +63,7 @@ void read_obstacle(JsonObject& o, std::size_t index, double to_rad, Obstacle& ou
     R = rpy(r[0] * to_rad, r[1] * to_rad, r[2] * to_rad);
   }
   s.local = Pose{R, xyz};
+  finalize_shape(s);
   o.reject_unknown_keys();
 }
 

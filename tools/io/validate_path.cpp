@@ -13,6 +13,7 @@ PathCheck validate_path(const RobotModel& robot_in, const Scene& scene, const st
   PathCheck out;
   auto robot = std::make_unique<RobotModel>(robot_in);
   robot->scene_padding = 0.0;
+  robot->self_padding = 0.0;
   auto world = std::make_unique<CollisionWorld>();
   if (world->init(robot.get(), &scene) != Status::Ok) {
     out.valid = false;

@@ -94,6 +94,8 @@ class CollisionWorld {
   std::array<ShapePair, kMaxSelfPairs> arm_pairs_{};
   std::array<BoundingSphere, kMaxRobotShapes> robot_bounds_{};    // in shape frames
   std::array<BoundingSphere, kMaxObstacles> obstacle_bounds_{};   // in the world
+  std::array<Vec3, kMaxObstacles> obstacle_box_center_{};         // an AABB in each obstacle's own frame
+  std::array<Vec3, kMaxObstacles> obstacle_box_half_{};
   std::array<double, kMaxRobotShapes> capsule_reach_{};           // half length + radius of each bound capsule
   // Per check: shape poses and bound capsules in the world.
   std::array<Pose, kMaxRobotShapes> shape_world_{};

@@ -77,6 +77,7 @@ struct RobotModel {
   int allowed_count = 0;                  // frame pairs exempt from self-collision
   std::array<FramePair, kMaxAllowedPairs> allowed{};
   double scene_padding = 0.0;             // m, added to robot shapes against the scene only
+  double self_padding = 0.0;              // m, clearance kept between robot shapes (self pairs)
   PmdModel pmd;
 };
 

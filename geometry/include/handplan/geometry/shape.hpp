@@ -31,6 +31,15 @@ struct Shape {
   int vertex_count = 0;                // convex: vertices in the shape frame
   std::array<Vec3, kMaxHullVertices> vertices{};
   Pose local;                          // shape frame in its parent frame
+  // A convex hull's vertex centroid and the radius around it, filled by
+  // finalize_shape() once the vertices are set (the narrow phase needs both on
+  // every call); radius < 0: not computed, derived on each call instead.
+  Vec3 hull_center = Vec3::Zero();
+  double hull_radius = -1.0;
 };
+
+// Precomputes what the narrow phase derives from a shape's vertices. Call it
+// after filling a convex shape (the loaders do); harmless for other types.
+void finalize_shape(Shape& shape) noexcept;
 
 }  // namespace handplan

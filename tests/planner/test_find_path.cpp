@@ -1,0 +1,235 @@
+// FIND PATH on the paper's two scenarios, and its contract: the j facts over
+// many seeds in both edge modes, independent dense re-validation of every
+// path, determinism, incremental planning, error statuses, capacity, no heap.
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <memory>
+
+#include "alloc_counter.hpp"
+#include "handplan/planner/pmd_planner.hpp"
+#include "handplan/planner/prm_planner.hpp"
+#include "handplan/planner/rrt_connect.hpp"
+#include "scenario_io.hpp"
+#include "test_support.hpp"
+#include "validate_path.hpp"
+
+using namespace handplan;
+
+namespace {
+
+std::string scenario_path(const char* name) { return test::source_dir() + "/config/scenarios/" + name + ".json"; }
+
+PlanRequest request_for(const io::ScenarioFile& s, std::uint64_t seed, EdgeMode mode) {
+  PlanRequest r;
+  r.start = s.start.q;
+  r.goal = s.goal.q;
+  r.params = s.params;
+  r.params.seed = seed;
+  r.params.mode = mode;
+  return r;
+}
+
+// The path in joint values, for the independent validator.
+std::vector<DofVector> joint_path(const PlanningSpace& space, const PlanResult& r) {
+  std::vector<DofVector> out;
+  for (const DofVector& x : r.path) {
+    DofVector q;
+    space.to_joints(x, q);
+    out.push_back(q);
+  }
+  return out;
+}
+
+// The dense independent check: every DOF moves at most 0.002 (normalized)
+// between samples, the real (unpadded) shapes. Why 0.002: a 0.002 step moves
+// a fingertip at most ~2 mm (arm lever 0.87 m times 0.12 deg), below the
+// 5 mm scene padding the planner checks with at its own 0.01 resolution.
+void expect_valid_path(const io::ScenarioFile& s, const PlanningSpace& space, const PlanResult& r) {
+  REQUIRE(r.path.size() >= 2);
+  const auto path = joint_path(space, r);
+  CHECK((path.front() - s.start.q).cwiseAbs().maxCoeff() < 1e-9);
+  CHECK((path.back() - s.goal.q).cwiseAbs().maxCoeff() < 1e-9);
+  const io::PathCheck check = io::validate_path(*s.robot, *s.scene, path, io::kValidateResolution);
+  INFO("segment " << check.bad_segment << " t " << check.bad_t << ": " << check.reason);
+  CHECK(check.valid);
+}
+
+struct JStats {
+  int runs = 0, solved = 0, at_j1 = 0, at_j2 = 0, failed_j1 = 0;
+};
+
+JStats sweep(const char* name, EdgeMode mode, int runs) {
+  const io::ScenarioFile s = io::load_scenario(scenario_path(name));
+  auto planner = std::make_unique<PmdPlanner<>>();
+  REQUIRE(planner->init(s.robot.get(), s.scene.get()) == Status::Ok);
+  auto result = std::make_unique<PlanResult>();
+  JStats st;
+  for (int seed = 1; seed <= runs; ++seed) {
+    planner->plan(request_for(s, static_cast<std::uint64_t>(seed) + test::sweep_seed(0), mode), *result);
+    ++st.runs;
+    if (!result->solved) continue;
+    ++st.solved;
+    st.at_j1 += result->dimension == 1 ? 1 : 0;
+    st.at_j2 += result->dimension == 2 ? 1 : 0;
+    // j = 1 was tried first and did not connect start and goal.
+    st.failed_j1 += result->dimension > 1 && !result->per_dim[0].start_goal_connected ? 1 : 0;
+    expect_valid_path(s, planner->checker().space(), *result);
+  }
+  return st;
+}
+
+}  // namespace
+
+TEST_CASE("scenario 1 is solved at j = 1 (both edge modes, seeded sweep)") {
+  const int runs = test::sweep_count(100);
+  for (EdgeMode mode : {EdgeMode::Lazy, EdgeMode::Paper}) {
+    CAPTURE(static_cast<int>(mode));
+    const JStats st = sweep("iros09-scenario1", mode, runs);
+    MESSAGE("scenario 1, " << (mode == EdgeMode::Lazy ? "lazy" : "paper") << ": " << st.at_j1 << "/" << st.runs
+                           << " solved at j = 1");
+    CHECK(st.at_j1 >= static_cast<int>(std::ceil(0.99 * runs)));
+  }
+}
+
+TEST_CASE("scenario 2 fails at j = 1 and is solved at j = 2 (both edge modes, seeded sweep)") {
+  const int runs = test::sweep_count(100);
+  for (EdgeMode mode : {EdgeMode::Lazy, EdgeMode::Paper}) {
+    CAPTURE(static_cast<int>(mode));
+    const JStats st = sweep("iros09-scenario2", mode, runs);
+    MESSAGE("scenario 2, " << (mode == EdgeMode::Lazy ? "lazy" : "paper") << ": " << st.at_j1 << " at j = 1, "
+                           << st.at_j2 << "/" << st.runs << " at j = 2");
+    CHECK(st.at_j1 == 0);
+    CHECK(st.at_j2 >= static_cast<int>(std::ceil(0.99 * runs)));
+  }
+}
+
+TEST_CASE("the same seed gives the same path, bit for bit; step() equals plan()") {
+  const io::ScenarioFile s = io::load_scenario(scenario_path("iros09-scenario2"));
+  auto a = std::make_unique<PmdPlanner<>>();
+  auto b = std::make_unique<PmdPlanner<>>();
+  REQUIRE(a->init(s.robot.get(), s.scene.get()) == Status::Ok);
+  REQUIRE(b->init(s.robot.get(), s.scene.get()) == Status::Ok);
+  auto ra = std::make_unique<PlanResult>();
+  auto rb = std::make_unique<PlanResult>();
+  const PlanRequest req = request_for(s, 42, EdgeMode::Lazy);
+  REQUIRE(a->plan(req, *ra) == Status::Ok);
+  // The same query spread over many small steps (a controller's cycles).
+  Status st = b->begin(req, *rb);
+  int steps = 0;
+  while (st == Status::InProgress) {
+    st = b->step(*rb, 25);
+    ++steps;
+  }
+  REQUIRE(st == Status::Ok);
+  CHECK(steps > 10);
+  REQUIRE(ra->path.size() == rb->path.size());
+  for (std::size_t i = 0; i < ra->path.size(); ++i) CHECK((ra->path[i].array() == rb->path[i].array()).all());
+  CHECK(ra->collision_checks == rb->collision_checks);
+  CHECK(ra->nodes == rb->nodes);
+}
+
+TEST_CASE("bad queries get their own status") {
+  const io::ScenarioFile s = io::load_scenario(scenario_path("iros09-scenario1"));
+  auto planner = std::make_unique<PmdPlanner<>>();
+  REQUIRE(planner->init(s.robot.get(), s.scene.get()) == Status::Ok);
+  auto result = std::make_unique<PlanResult>();
+  const RobotModel& r = *s.robot;
+  const int a = r.arm_dofs;
+  PlanRequest req = request_for(s, 1, EdgeMode::Lazy);
+
+  SUBCASE("NaN") {
+    req.start[0] = NAN;
+    CHECK(planner->plan(req, *result) == Status::InvalidArgument);
+  }
+  SUBCASE("wrong size") {
+    req.goal.resize(r.dof_count - 1);
+    CHECK(planner->plan(req, *result) == Status::InvalidArgument);
+  }
+  SUBCASE("out of range") {
+    req.goal[a + 5] = r.dofs[static_cast<std::size_t>(a + 5)].upper + 0.1;
+    CHECK(planner->plan(req, *result) == Status::OutOfRange);
+  }
+  SUBCASE("outside the PMD map: middle abduction off centre") {
+    req.start[a + 7] = deg_to_rad(5.0);
+    CHECK(planner->plan(req, *result) == Status::NotInPmdMap);
+  }
+  SUBCASE("outside the PMD map: the thumb pair broken") {
+    req.goal[a + 0] += deg_to_rad(3.0);
+    CHECK(planner->plan(req, *result) == Status::NotInPmdMap);
+  }
+  SUBCASE("start in collision") {
+    // The arm folded down into the floor.
+    req.start.head(a) << r.dofs[0].lower, r.dofs[1].upper, r.dofs[2].lower;
+    const Status st = planner->plan(req, *result);
+    CHECK(st == Status::StartInCollision);
+  }
+  SUBCASE("goal in collision: the thumb inside the index (the PMD mean posture)") {
+    DofVector x;
+    // b itself: glove = mean.
+    HandVector hand;
+    hand_from_glove(r.pmd, r.pmd.mean, hand);
+    for (int d = 0; d < kHandDofs; ++d) req.goal[a + d] = denormalize(r.dofs[static_cast<std::size_t>(a + d)], hand[d]);
+    CHECK(planner->plan(req, *result) == Status::GoalInCollision);
+  }
+  CHECK_FALSE(result->solved);
+}
+
+TEST_CASE("a roadmap too small for the query gives capacity_exhausted") {
+  const io::ScenarioFile s = io::load_scenario(scenario_path("iros09-scenario2"));
+  auto planner = std::make_unique<PmdPlanner<>>();
+  REQUIRE(planner->init(s.robot.get(), s.scene.get()) == Status::Ok);
+  auto result = std::make_unique<PlanResult>();
+  PlanRequest req = request_for(s, 1, EdgeMode::Lazy);
+  req.params.max_nodes = 20;
+  CHECK(planner->plan(req, *result) == Status::CapacityExhausted);
+  // The template capacity too, not only the run-time cap.
+  auto tiny = std::make_unique<PmdPlanner<16, 64>>();
+  REQUIRE(tiny->init(s.robot.get(), s.scene.get()) == Status::Ok);
+  req.params.max_nodes = 0;
+  CHECK(tiny->plan(req, *result) == Status::CapacityExhausted);
+}
+
+TEST_CASE("planning allocates nothing (every planner, both scenarios)") {
+  REQUIRE(test::allocation_counting_available());
+  for (const char* name : {"iros09-scenario1", "iros09-scenario2"}) {
+    const io::ScenarioFile s = io::load_scenario(scenario_path(name));
+    auto pmd = std::make_unique<PmdPlanner<>>();
+    auto prm = std::make_unique<PrmPlanner<>>();
+    auto rrt = std::make_unique<RrtConnectPlanner<>>();
+    REQUIRE(pmd->init(s.robot.get(), s.scene.get()) == Status::Ok);
+    REQUIRE(prm->init(s.robot.get(), s.scene.get()) == Status::Ok);
+    REQUIRE(rrt->init(s.robot.get(), s.scene.get()) == Status::Ok);
+    auto result = std::make_unique<PlanResult>();
+    const PlanRequest lazy = request_for(s, 3, EdgeMode::Lazy);
+    const PlanRequest paper = request_for(s, 3, EdgeMode::Paper);
+    PlanRequest budget = lazy;
+    budget.params.max_checks = 20000;
+    test::CountAllocations counter;
+    pmd->plan(lazy, *result);
+    pmd->plan(paper, *result);
+    prm->plan(budget, *result);
+    rrt->plan(budget, *result);
+    CHECK(counter.count() == 0);
+  }
+}
+
+TEST_CASE("every planner's path is valid and ends exactly at start and goal") {
+  for (const char* name : {"iros09-scenario1", "iros09-scenario2"}) {
+    CAPTURE(name);
+    const io::ScenarioFile s = io::load_scenario(scenario_path(name));
+    auto prm = std::make_unique<PrmPlanner<>>();
+    auto rrt = std::make_unique<RrtConnectPlanner<>>();
+    REQUIRE(prm->init(s.robot.get(), s.scene.get()) == Status::Ok);
+    REQUIRE(rrt->init(s.robot.get(), s.scene.get()) == Status::Ok);
+    auto result = std::make_unique<PlanResult>();
+    for (int seed = 1; seed <= std::max(2, test::sweep_count(100) / 20); ++seed) {
+      if (rrt->plan(request_for(s, static_cast<std::uint64_t>(seed), EdgeMode::Lazy), *result) == Status::Ok) {
+        expect_valid_path(s, rrt->checker().space(), *result);
+      }
+      if (prm->plan(request_for(s, static_cast<std::uint64_t>(seed), EdgeMode::Lazy), *result) == Status::Ok) {
+        expect_valid_path(s, prm->checker().space(), *result);
+      }
+    }
+  }
+}
