@@ -5,7 +5,8 @@ install(EXPORT handplanTargets NAMESPACE handplan::
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/handplan)
 configure_package_config_file(${CMAKE_CURRENT_LIST_DIR}/handplanConfig.cmake.in
   ${CMAKE_CURRENT_BINARY_DIR}/handplanConfig.cmake
-  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/handplan)
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/handplan
+  PATH_VARS CMAKE_INSTALL_DATADIR)
 write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/handplanConfigVersion.cmake
   COMPATIBILITY SameMinorVersion)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/handplanConfig.cmake

@@ -108,7 +108,7 @@ DofVector joints(const DofVector& x) {
 // Hand postures free of self-collision (every glove coordinate at 0.4 or
 // more puts the thumb into the index finger).
 constexpr double kStartHand = 0.3;
-constexpr double kGoalHand = 0.2;
+constexpr double kGoalHand = 0.25;
 
 // Start and goal of a scene (in the walled ones the shoulder at its limits).
 PlanRequest request_for(SceneKind kind, std::uint64_t seed = 1) {

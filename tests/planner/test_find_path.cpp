@@ -159,8 +159,8 @@ TEST_CASE("bad queries get their own status") {
     CHECK(planner->plan(req, *result) == Status::NotInPmdMap);
   }
   SUBCASE("start in collision") {
-    // The arm folded down into the floor.
-    req.start.head(a) << r.dofs[0].lower, r.dofs[1].upper, r.dofs[2].lower;
+    // The arm stretched out level: the hand lies on the table.
+    req.start.head(a) << 0.0, 0.0, r.dofs[2].lower;
     const Status st = planner->plan(req, *result);
     CHECK(st == Status::StartInCollision);
   }

@@ -765,11 +765,15 @@ ReducedHull reduce_hull(const std::vector<Vec3>& points, int max_vertices, doubl
     return best;
   };
   // Moves single vertices to one of their candidate's nearest neighbours while
-  // that lowers the largest distance (only the vertices nearest to the worst
-  // point can lower it); returns the largest distance reached.
+  // that lowers the total excess sum(max(0, d - target)) over the candidates:
+  // unlike the largest distance, the excess also drops when one of several
+  // equally bad places improves. A move only changes distances near the old
+  // and the new position, so a trial is scored on those points and on the
+  // current violators; an accepted move is rescored on every candidate.
+  // Returns the largest distance reached.
   std::vector<std::vector<int>> neighbours;
   auto relocate = [&](std::vector<int>& ids, double target) {
-    constexpr std::size_t kNeighbours = 12, kMovable = 8;
+    constexpr std::size_t kNeighbours = 12, kMovable = 8, kStar = 6;
     if (neighbours.empty()) {
       neighbours.resize(cand.size());
       std::vector<int> all(cand.size());
@@ -785,10 +789,26 @@ ReducedHull reduce_hull(const std::vector<Vec3>& points, int max_vertices, doubl
           if (o[k] != to_int(i)) neighbours[i].push_back(o[k]);
       }
     }
-    std::size_t worst_point = 0;
-    double e = evaluate(ids, std::numeric_limits<double>::infinity(), &worst_point);
-    const int max_moves = 20 * to_int(ids.size());
-    for (int move = 0; e > target && move < max_moves; ++move) {
+    auto excess = [&](double d) { return d > target ? d - target : 0.0; };
+    const int max_moves = 30 * to_int(ids.size());
+    std::vector<double> dist(cand.size());
+    for (int move = 0; move <= max_moves; ++move) {
+      // Rescore everything for the current set.
+      Polytope hull;
+      try {
+        hull = hull_of(ids);
+      } catch (const std::runtime_error&) {
+        return std::numeric_limits<double>::infinity();
+      }
+      const PreparedHull current(hull);
+      std::size_t worst_point = 0;
+      std::vector<std::size_t> violators;
+      for (std::size_t i = 0; i < cand.size(); ++i) {
+        dist[i] = current.distance(cand[i]);
+        if (dist[i] > dist[worst_point]) worst_point = i;
+        if (dist[i] > target) violators.push_back(i);
+      }
+      if (violators.empty() || move == max_moves) return dist[worst_point];
       const Vec3 w = cand[worst_point];
       std::vector<std::size_t> near(ids.size());
       for (std::size_t i = 0; i < near.size(); ++i) near[i] = i;
@@ -798,26 +818,43 @@ ReducedHull reduce_hull(const std::vector<Vec3>& points, int max_vertices, doubl
                           return (cand[static_cast<std::size_t>(ids[x])] - w).squaredNorm() <
                                  (cand[static_cast<std::size_t>(ids[y])] - w).squaredNorm();
                         });
-      bool improved = false;
-      for (std::size_t a = 0; a < movable && !improved; ++a) {
+      bool moved = false;
+      for (std::size_t a = 0; a < movable && !moved; ++a) {
+        const Vec3 v = cand[static_cast<std::size_t>(ids[near[a]])];
+        // The reach of v's faces: about its kStar-th nearest fellow vertex.
+        std::vector<double> to_others;
+        for (int u : ids) to_others.push_back((cand[static_cast<std::size_t>(u)] - v).norm());
+        std::sort(to_others.begin(), to_others.end());
+        const double reach = 1.5 * to_others[std::min(kStar, to_others.size() - 1)];
         for (int c : neighbours[static_cast<std::size_t>(ids[near[a]])]) {
           if (std::find(ids.begin(), ids.end(), c) != ids.end()) continue;
           std::vector<int> t = ids;
           t[near[a]] = c;
-          std::size_t far = worst_point;
-          const double et = evaluate(t, e, &far, &w);  // the old worst point is checked first
-          if (et < e) {  // a complete scan: `far` is the new worst point
+          Polytope th;
+          try {
+            th = hull_of(t);
+          } catch (const std::runtime_error&) {
+            continue;
+          }
+          const PreparedHull trial(th);
+          const Vec3& pc = cand[static_cast<std::size_t>(c)];
+          double before = 0.0, after = 0.0;
+          for (std::size_t i = 0; i < cand.size(); ++i) {
+            const bool local = (cand[i] - v).norm() <= reach || (cand[i] - pc).norm() <= reach || dist[i] > target;
+            if (!local) continue;
+            before += excess(dist[i]);
+            after += excess(trial.distance(cand[i]));
+          }
+          if (after < before - 1e-15) {
             ids = t;
-            e = et;
-            worst_point = far;
-            improved = true;
+            moved = true;
             break;
           }
         }
       }
-      if (!improved) break;
+      if (!moved) return dist[worst_point];
     }
-    return e;
+    return std::numeric_limits<double>::infinity();
   };
   // 1. Greedy growth, allowed past the budget so the steps below may still meet it.
   const int growth_cap = std::max(2 * max_vertices, max_vertices + 16);

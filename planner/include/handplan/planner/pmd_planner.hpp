@@ -257,7 +257,9 @@ Status PmdPlanner<MaxNodes, MaxEdges>::build_set_unit(PlanResult& result) noexce
       layer_trial_ = -1;
       layer_nodes_ = 0;
       layer_arm_blocked_ = true;
-      first_new_ = map_.node_count();
+      // The first dimension also connects start and goal themselves: left to
+      // the new nodes' choices alone, either could stay isolated.
+      first_new_ = j_ == 1 ? 0 : map_.node_count();
       phase_ = Phase::Layers;
     }
     set_found_ = 0;
@@ -367,26 +369,37 @@ Status PmdPlanner<MaxNodes, MaxEdges>::connect_unit(PlanResult& result) noexcept
   }
   const NodeId n = connect_next_++;
   LocalPlanner<CheckerValidity> local(CheckerValidity{&checker_}, p.edge_resolution);
-  const std::size_t k = static_cast<std::size_t>(p.k_neighbors);
-  NeighborList<static_cast<std::size_t>(kNearestCapacity)> near;
   const std::int32_t layer = map_.layer(n);
-  const LayerWindow<Map> window{&map_, layer - 1, layer + 1};
-  const Status st = k_nearest(map_, map_.config(n), k + 1, near, window);
-  if (st != Status::Ok) return st;
-  std::size_t linked = 0;
-  for (const Neighbor& nb : near) {
-    if (nb.id == n || linked == k) continue;
-    ++linked;
-    if (map_.find_edge(n, nb.id) != kNoEdge) continue;
-    EdgeState state = EdgeState::Unchecked;
-    if (p.mode == EdgeMode::Paper) {
-      // The straight-line local planner; both ends are nodes, known valid.
-      if (!local.check_segment(map_.config(n), map_.config(nb.id), false)) continue;
-      state = EdgeState::Valid;
+  // At most K edges per node, split over the neighbouring layers so that every
+  // layer links to the next one: K/2 - K/4 nearest in each of k-1 and k+1, the
+  // rest in layer k (docs/PLANNER.md). Without the split, a layer whose nodes
+  // are closer to each other than to the next layer can cut the roadmap.
+  const int k_total = p.k_neighbors;
+  const int k_side = (k_total + 2) / 3;
+  const std::int32_t windows[3] = {layer - 1, layer + 1, layer};
+  const int quota[3] = {k_side, k_side, k_total - 2 * k_side};
+  NeighborList<static_cast<std::size_t>(kNearestCapacity)> near;
+  for (int w = 0; w < 3; ++w) {
+    if (quota[w] <= 0) continue;
+    const LayerWindow<Map> window{&map_, windows[w], windows[w]};
+    near.clear();
+    const Status st = k_nearest(map_, map_.config(n), static_cast<std::size_t>(quota[w] + 1), near, window);
+    if (st != Status::Ok) return st;
+    int linked = 0;
+    for (const Neighbor& nb : near) {
+      if (nb.id == n || linked == quota[w]) continue;
+      ++linked;
+      if (map_.find_edge(n, nb.id) != kNoEdge) continue;
+      EdgeState state = EdgeState::Unchecked;
+      if (p.mode == EdgeMode::Paper) {
+        // The straight-line local planner; both ends are nodes, known valid.
+        if (!local.check_segment(map_.config(n), map_.config(nb.id), false)) continue;
+        state = EdgeState::Valid;
+      }
+      const Status added = map_.connect(n, nb.id, state);
+      if (added != Status::Ok) return added;
+      ++rep.edges_added;
     }
-    const Status added = map_.connect(n, nb.id, state);
-    if (added != Status::Ok) return added;
-    ++rep.edges_added;
   }
   return Status::Ok;
 }
