@@ -20,5 +20,8 @@ echo "== release build + tests"
 build_and_test build -DCMAKE_BUILD_TYPE=Release
 if [ "${HANDPLAN_SKIP_SANITIZE:-0}" != "1" ]; then
   echo "== ASan + UBSan build + tests"
-  build_and_test build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DHANDPLAN_SANITIZE=ON -DHANDPLAN_BUILD_BENCHMARKS=OFF
+  # The sanitizer build runs every test with reduced seeded sweeps (the
+  # sanitizers slow the planner about tenfold): 10 cases or seeds per sweep.
+  HANDPLAN_SWEEP_COUNT=${HANDPLAN_ASAN_SWEEP_COUNT:-10} \
+    build_and_test build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DHANDPLAN_SANITIZE=ON -DHANDPLAN_BUILD_BENCHMARKS=OFF
 fi
