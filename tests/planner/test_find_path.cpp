@@ -86,7 +86,7 @@ TEST_CASE("scenario 1 is solved at j = 1 (both edge modes, seeded sweep)") {
   for (EdgeMode mode : {EdgeMode::Lazy, EdgeMode::Paper}) {
     CAPTURE(static_cast<int>(mode));
     const JStats st = sweep("iros09-scenario1", mode, runs);
-    MESSAGE("scenario 1, " << (mode == EdgeMode::Lazy ? "lazy" : "paper") << ": " << st.at_j1 << "/" << st.runs
+    MESSAGE("scenario 1, " << std::string(mode == EdgeMode::Lazy ? "lazy" : "paper") << ": " << st.at_j1 << "/" << st.runs
                            << " solved at j = 1");
     CHECK(st.at_j1 >= static_cast<int>(std::ceil(0.99 * runs)));
   }
@@ -97,7 +97,7 @@ TEST_CASE("scenario 2 fails at j = 1 and is solved at j = 2 (both edge modes, se
   for (EdgeMode mode : {EdgeMode::Lazy, EdgeMode::Paper}) {
     CAPTURE(static_cast<int>(mode));
     const JStats st = sweep("iros09-scenario2", mode, runs);
-    MESSAGE("scenario 2, " << (mode == EdgeMode::Lazy ? "lazy" : "paper") << ": " << st.at_j1 << " at j = 1, "
+    MESSAGE("scenario 2, " << std::string(mode == EdgeMode::Lazy ? "lazy" : "paper") << ": " << st.at_j1 << " at j = 1, "
                            << st.at_j2 << "/" << st.runs << " at j = 2");
     CHECK(st.at_j1 == 0);
     CHECK(st.at_j2 >= static_cast<int>(std::ceil(0.99 * runs)));
