@@ -747,12 +747,11 @@ ReducedHull reduce_hull(const std::vector<Vec3>& points, int max_vertices, doubl
       return std::numeric_limits<double>::infinity();
     }
   };
-  // Removes the id (not in `keep`) whose removal leaves the smallest error.
-  auto remove_best = [&](std::vector<int>& ids, const std::vector<int>& keep) {
+  // Removes the id whose removal leaves the smallest largest distance.
+  auto remove_best = [&](std::vector<int>& ids) {
     double best = std::numeric_limits<double>::infinity();
     std::vector<int> best_ids = ids;
     for (std::size_t k = 0; k < ids.size(); ++k) {
-      if (std::find(keep.begin(), keep.end(), ids[k]) != keep.end()) continue;
       std::vector<int> trial = ids;
       trial.erase(trial.begin() + static_cast<std::ptrdiff_t>(k));
       const double e = evaluate(trial, best, nullptr, &cand[static_cast<std::size_t>(ids[k])]);
@@ -879,13 +878,13 @@ ReducedHull reduce_hull(const std::vector<Vec3>& points, int max_vertices, doubl
         ++k;
     }
     // 3. Remove and relocate: drop the least needed vertex, then move single
-    // vertices to nearby candidates while that lowers the largest distance,
-    // until the tolerance holds again with one vertex fewer. (Farthest-point
-    // insertion leaves uneven gaps on round surfaces; this evens them out.)
+    // vertices to nearby candidates (relocate) until the tolerance holds
+    // again with one vertex fewer; stop at the first failure. Farthest-point
+    // insertion leaves uneven gaps on round surfaces; this evens them out.
     // (Not far above the budget: there it cannot rescue the piece, which gets cut.)
     while (exchange && chosen.size() > 4 && 2 * chosen.size() <= 3 * static_cast<std::size_t>(max_vertices)) {
       std::vector<int> trial = chosen;
-      double e = remove_best(trial, {});
+      double e = remove_best(trial);
       if (e > tolerance) e = relocate(trial, tolerance);
       if (e > tolerance) break;
       chosen = trial;
