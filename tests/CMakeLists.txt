@@ -41,4 +41,8 @@ if(HANDPLAN_BUILD_TOOLS)
   add_dependencies(handplan_tests_tools handplan)
   handplan_test_suite(sil LIBS handplan::sim handplan::planner handplan_io LABELS sil)
 endif()
-add_subdirectory(install)
+# The installed package test builds a consumer without the sanitizer flags the
+# instrumented archives need, so it runs in the normal build only.
+if(NOT HANDPLAN_SANITIZE)
+  add_subdirectory(install)
+endif()
