@@ -48,6 +48,24 @@ struct PlanResult {
   std::array<std::int32_t, kMaxLayers> nodes_per_layer{};
   Contact blocked_contact;        // ArmPathBlocked: what blocks the arm
   int blocked_layer = -1;
+
+  // Back to the freshly constructed state, in place: `result = PlanResult{}`
+  // would build a ~93 KB temporary on the stack (too much for a firmware
+  // task's stack).
+  void reset() noexcept {
+    status = Status::InvalidArgument;
+    solved = false;
+    dimension = k_max = nodes = edges = 0;
+    collision_checks = 0;
+    path_length = 0.0;
+    box_grown = smoothed = false;
+    path.clear();
+    dims_tried = 0;
+    for (DimensionReport& d : per_dim) d = DimensionReport{};
+    nodes_per_layer.fill(0);
+    blocked_contact = Contact{};
+    blocked_layer = -1;
+  }
 };
 
 }  // namespace handplan

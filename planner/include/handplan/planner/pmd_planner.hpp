@@ -159,7 +159,7 @@ bool PmdPlanner<MaxNodes, MaxEdges>::check(const DofVector& x, DimensionReport& 
 
 template <int MaxNodes, int MaxEdges>
 Status PmdPlanner<MaxNodes, MaxEdges>::begin(const PlanRequest& request, PlanResult& result) noexcept {
-  result = PlanResult{};
+  result.reset();
   phase_ = Phase::Idle;
   req_ = request;
   const PlannerParams& p = req_.params;

@@ -139,7 +139,7 @@ Status PrmPlanner<MaxNodes, MaxEdges>::search(NodeId start, NodeId goal, const P
 
 template <int MaxNodes, int MaxEdges>
 Status PrmPlanner<MaxNodes, MaxEdges>::plan(const PlanRequest& request, PlanResult& result) noexcept {
-  result = PlanResult{};
+  result.reset();
   const PlannerParams& p = request.params;
   if (check_full_space_params(p, MaxNodes) != Status::Ok || p.k_neighbors <= 0 ||
       p.k_neighbors > kNearestCapacity || !(p.prm_radius >= 0.0) || p.prm_batch <= 0) {

@@ -128,7 +128,7 @@ typename RrtConnectPlanner<MaxNodes>::Extend RrtConnectPlanner<MaxNodes>::extend
 
 template <int MaxNodes>
 Status RrtConnectPlanner<MaxNodes>::plan(const PlanRequest& request, PlanResult& result) noexcept {
-  result = PlanResult{};
+  result.reset();
   const PlannerParams& p = request.params;
   if (check_full_space_params(p, MaxNodes) != Status::Ok || !(p.rrt_step > 0.0) || !std::isfinite(p.rrt_step)) {
     return result.status = Status::InvalidArgument;
