@@ -37,12 +37,19 @@ handplan_test_suite(geometry LIBS handplan::geometry)
 if(HANDPLAN_BUILD_TOOLS)
   handplan_test_suite(planner LIBS handplan::planner handplan_io)
   handplan_test_suite(tools LIBS handplan_io)
-  target_compile_definitions(handplan_tests_tools PRIVATE HANDPLAN_CLI="$<TARGET_FILE:handplan>")
+  # The CLI tests start the handplan command through a shell; in a cross build
+  # it is a target binary, so it runs through the same emulator as the tests.
+  list(JOIN CMAKE_CROSSCOMPILING_EMULATOR " " _hp_emulator)
+  string(STRIP "${_hp_emulator} $<TARGET_FILE:handplan>" _hp_cli)
+  target_compile_definitions(handplan_tests_tools PRIVATE HANDPLAN_CLI="${_hp_cli}")
   add_dependencies(handplan_tests_tools handplan)
-  handplan_test_suite(sil LIBS handplan::sim handplan::planner handplan_io LABELS sil)
+  # The firmware image's scenario and printing code, checked on this machine.
+  target_link_libraries(handplan_tests_tools PRIVATE handplan_firmware_host)
+  handplan_test_suite(sil LIBS handplan::sim handplan::planner handplan_io handplan_sil_rig LABELS sil)
 endif()
 # The installed package test builds a consumer without the sanitizer flags the
-# instrumented archives need, so it runs in the normal build only.
-if(NOT HANDPLAN_SANITIZE)
+# instrumented archives need, so it runs in the normal build only; and with the
+# host's compiler, so not in cross builds.
+if(NOT HANDPLAN_SANITIZE AND NOT CMAKE_CROSSCOMPILING)
   add_subdirectory(install)
 endif()

@@ -21,6 +21,17 @@ target_compile_definitions(handplan PRIVATE HANDPLAN_CLI_VERSION="${PROJECT_VERS
 handplan_strict_warnings(handplan)
 install(TARGETS handplan RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
+# The SIL rig (a scenario, the mock devices, the firmware configuration) and
+# the 1 kHz controller process that drives the firmware API on it.
+add_library(handplan_sil_rig STATIC ${CMAKE_CURRENT_SOURCE_DIR}/controller/sil_rig.cpp)
+target_include_directories(handplan_sil_rig PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/controller)
+target_link_libraries(handplan_sil_rig PUBLIC handplan_io handplan::firmware_api handplan::sim)
+handplan_strict_warnings(handplan_sil_rig)
+add_executable(handplan-controller ${CMAKE_CURRENT_SOURCE_DIR}/controller/handplan_controller.cpp)
+target_link_libraries(handplan-controller PRIVATE handplan_sil_rig CLI11::CLI11)
+target_compile_definitions(handplan-controller PRIVATE HANDPLAN_CONTROLLER_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
+handplan_strict_warnings(handplan-controller)
+
 # One executable per file in tools/fit/ (fitting tools).
 file(GLOB _fit_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fit/*.cpp)
 foreach(_src ${_fit_srcs})
@@ -51,3 +62,13 @@ if(HANDPLAN_BUILD_BENCHMARKS)
     handplan_strict_warnings(${_name})
   endforeach()
 endif()
+
+# The OMPL comparison (tools/ompl_bench/): only where libompl-dev is found.
+add_subdirectory(ompl_bench)
+
+# Harder scenes and the scaling study (tools/scenes/, tools/scaling/).
+add_subdirectory(scenes)
+
+# Cross builds' host side: the firmware scenario generator, the result diff,
+# the firmware's printing code built for this machine (tools/cross/, docs/CROSS.md).
+add_subdirectory(cross)

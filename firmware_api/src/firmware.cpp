@@ -585,7 +585,7 @@ handplan_status handplan_get_plan_info(handplan_plan_info* out) {
   if (out == nullptr) return HANDPLAN_ERR_INVALID_ARGUMENT;
   *out = handplan_plan_info{};
   if (g_ctx == nullptr) return HANDPLAN_ERR_NOT_INITIALIZED;
-  const Context& c = *g_ctx;
+  Context& c = *g_ctx;
   out->dof_count = c.dofs;
   if (!c.plan_begun) {
     out->status = HANDPLAN_ERR_NO_PLAN;
@@ -596,7 +596,8 @@ handplan_status handplan_get_plan_info(handplan_plan_info* out) {
   out->dimension = c.result.dimension;
   out->nodes = c.result.nodes;
   out->edges = c.result.edges;
-  out->collision_checks = c.result.collision_checks;
+  // While in progress the result has no totals yet: the checker's count.
+  out->collision_checks = c.plan_status == Status::InProgress ? c.planner.checker().checks() : c.result.collision_checks;
   out->path_length = c.result.path_length;
   out->waypoint_count = c.plan_solved ? c.path_count : 0;
   out->k_max = c.result.k_max;

@@ -33,6 +33,10 @@ void finish_path(ConfigChecker& checker, const PlannerParams& params, Rng& rng, 
     const ShortcutResult sr = shortcut_path(result.path, local, rng, options);
     result.smoothed = sr.status == Status::Ok && sr.shortcuts > 0;
   }
+  measure_path(checker, result);
+}
+
+void measure_path(const ConfigChecker& checker, PlanResult& result) noexcept {
   const JointMetric metric{&checker.space()};
   result.path_length = path_length(result.path, metric);
 }

@@ -38,6 +38,17 @@ inline constexpr int kMaxBisectionDepth = 20;
 // exceed kMaxBisectionDepth.
 int bisection_depth(double length, double resolution) noexcept;
 
+// Where a segment check spread over several calls stands.
+enum class SegmentState : std::uint8_t { Pending, Free, Blocked };
+struct SegmentProgress {
+  DofVector from, to, delta;
+  int depth = 0;
+  int level = 1;              // bisection level being sampled
+  std::int64_t index = 1;     // odd numerator at that level
+  bool end_pending = false;   // `to` still to be checked
+  SegmentState state = SegmentState::Blocked;
+};
+
 template <class Validity, class Distance = EuclideanDistance>
 class LocalPlanner {
  public:
@@ -56,21 +67,54 @@ class LocalPlanner {
   // is valid (check_end = false). False for mismatched sizes, non-finite
   // input, or a segment needing more than kMaxBisectionDepth levels.
   bool check_segment(const DofVector& from, const DofVector& to, bool check_end = true) noexcept {
-    if (from.size() != to.size()) return false;
-    const int depth = bisection_depth(distance_(from, to), resolution_);
-    if (depth < 0) return false;
-    if (check_end && !check_state(to)) return false;
-    const DofVector delta = to - from;
-    DofVector q(from.size());
-    for (int level = 1; level <= depth; ++level) {
-      const std::int64_t denominator = std::int64_t{1} << level;
+    SegmentProgress p;
+    begin_segment(p, from, to, check_end);
+    return advance_segment(p, 0) == SegmentState::Free;
+  }
+
+  // The same check spread over several calls (an incremental planner's
+  // bounded steps): begin_segment() sets it up without checking anything;
+  // each advance_segment() does at most max_checks (0: no limit) more checks
+  // in check_segment's order and says whether the verdict is in.
+  void begin_segment(SegmentProgress& p, const DofVector& from, const DofVector& to, bool check_end) noexcept {
+    p = SegmentProgress{};
+    if (from.size() != to.size()) {
+      p.state = SegmentState::Blocked;
+      return;
+    }
+    p.depth = bisection_depth(distance_(from, to), resolution_);
+    if (p.depth < 0) {
+      p.state = SegmentState::Blocked;
+      return;
+    }
+    p.from = from;
+    p.delta = to - from;
+    p.end_pending = check_end;
+    p.to = to;
+    p.level = 1;
+    p.index = 1;
+    p.state = SegmentState::Pending;
+  }
+  SegmentState advance_segment(SegmentProgress& p, std::int64_t max_checks) noexcept {
+    std::int64_t left = max_checks > 0 ? max_checks : -1;
+    if (p.state != SegmentState::Pending) return p.state;
+    if (p.end_pending) {
+      p.end_pending = false;
+      if (!check_state(p.to)) return p.state = SegmentState::Blocked;
+      if (left > 0) --left;
+    }
+    DofVector q(p.from.size());
+    for (; p.level <= p.depth; ++p.level, p.index = 1) {
+      const std::int64_t denominator = std::int64_t{1} << p.level;
       const double inv = 1.0 / static_cast<double>(denominator);  // exact: a power of two
-      for (std::int64_t i = 1; i < denominator; i += 2) {
-        q = from + (static_cast<double>(i) * inv) * delta;
-        if (!check_state(q)) return false;
+      for (; p.index < denominator; p.index += 2) {
+        if (left == 0) return SegmentState::Pending;
+        q = p.from + (static_cast<double>(p.index) * inv) * p.delta;
+        if (!check_state(q)) return p.state = SegmentState::Blocked;
+        if (left > 0) --left;
       }
     }
-    return true;
+    return p.state = SegmentState::Free;
   }
 
   // The first waypoint, then every segment (each end checked once).

@@ -56,7 +56,8 @@ class PmdPlanner {
   bool in_progress() const noexcept { return phase_ != Phase::Idle && phase_ != Phase::Done; }
 
  private:
-  enum class Phase : std::uint8_t { Idle, BuildSet, Layers, Connect, Search, Done };
+  enum class Phase : std::uint8_t { Idle, BuildSet, Layers, Connect, Search, Smooth, Done };
+  enum class SearchStage : std::uint8_t { Start, AStar, Edges };
 
   struct SetEntry {
     PmdVector glove;
@@ -89,7 +90,12 @@ class PmdPlanner {
   Status build_set_unit(PlanResult& result) noexcept;
   Status layer_unit(PlanResult& result) noexcept;
   Status connect_unit(PlanResult& result) noexcept;
-  Status search_unit(PlanResult& result) noexcept;
+  // The units that check segments take the step's remaining check allowance
+  // (`left`, 0 = no limit) and pause inside a segment when it runs out.
+  Status search_unit(PlanResult& result, std::int64_t left) noexcept;
+  Status search_found(PlanResult& result) noexcept;
+  Status search_failed(PlanResult& result) noexcept;
+  Status smooth_unit(PlanResult& result, std::int64_t left) noexcept;
 
   ConfigChecker checker_;
   HandMotion hand_motion_;
@@ -114,6 +120,12 @@ class PmdPlanner {
   bool layer_arm_blocked_ = true;
   Contact layer_arm_contact_;
   NodeId first_new_ = 0, connect_next_ = 0;            // Connect
+  SearchStage search_stage_ = SearchStage::Start;      // Search
+  std::size_t search_edge_ = 1;
+  bool edge_started_ = false;
+  SegmentProgress edge_progress_;
+  LocalPlanner<CheckerValidity> smooth_local_{CheckerValidity{nullptr}};  // Smooth
+  ShortcutRun<static_cast<std::size_t>(kPathCapacity), CheckerValidity, EuclideanDistance> smoothing_;
 };
 
 // ---- implementation ---------------------------------------------------------------
@@ -224,15 +236,19 @@ Status PmdPlanner<MaxNodes, MaxEdges>::step(PlanResult& result, std::int64_t che
   if (phase_ == Phase::Idle || phase_ == Phase::Done) return result.status;
   const std::int64_t stop_at = check_budget > 0 ? checker_.checks() + check_budget : -1;
   while (phase_ != Phase::Done) {
-    if (cancelled()) return finish(result, Status::Cancelled);
-    if (over_total_budget()) return finish(result, Status::BudgetExhausted);
+    // A found path is always smoothed and returned: cancellation and the total
+    // budget apply until then (smoothing is bounded by smoothing_attempts).
+    if (phase_ != Phase::Smooth && cancelled()) return finish(result, Status::Cancelled);
+    if (phase_ != Phase::Smooth && over_total_budget()) return finish(result, Status::BudgetExhausted);
     if (stop_at >= 0 && checker_.checks() >= stop_at) return result.status = Status::InProgress;
+    const std::int64_t left = stop_at >= 0 ? stop_at - checker_.checks() : 0;
     Status st = Status::Ok;
     switch (phase_) {
       case Phase::BuildSet: st = build_set_unit(result); break;
       case Phase::Layers: st = layer_unit(result); break;
       case Phase::Connect: st = connect_unit(result); break;
-      case Phase::Search: st = search_unit(result); break;
+      case Phase::Search: st = search_unit(result, left); break;
+      case Phase::Smooth: st = smooth_unit(result, left); break;
       case Phase::Idle:
       case Phase::Done: break;
     }
@@ -365,6 +381,7 @@ Status PmdPlanner<MaxNodes, MaxEdges>::connect_unit(PlanResult& result) noexcept
     rep.top_self_pair = rejections_.most_frequent(ContactKind::Self, &rep.top_self_count);
     rejections_.clear();
     phase_ = Phase::Search;
+    search_stage_ = SearchStage::Start;
     return Status::Ok;
   }
   const NodeId n = connect_next_++;
@@ -405,34 +422,70 @@ Status PmdPlanner<MaxNodes, MaxEdges>::connect_unit(PlanResult& result) noexcept
 }
 
 // FIND PATH 2d: search; on failure go on with j + 1 (one roadmap across all j).
+// Lazy mode: A*, then the path's unchecked edges in order, one segment check
+// per unit (paused and resumed when the step's allowance runs out); a blocked
+// edge is marked invalid and A* runs again — GraphSearch::lazy_astar's order,
+// spread over bounded steps.
 template <int MaxNodes, int MaxEdges>
-Status PmdPlanner<MaxNodes, MaxEdges>::search_unit(PlanResult& result) noexcept {
+Status PmdPlanner<MaxNodes, MaxEdges>::search_unit(PlanResult& result, std::int64_t left) noexcept {
   const PlannerParams& p = req_.params;
   DimensionReport& rep = result.per_dim[static_cast<std::size_t>(j_ - 1)];
-  bool found = false;
-  if (map_.same_component(start_node_, goal_node_)) {
-    rep.start_goal_connected = true;
-    SearchResult sr;
-    if (p.mode == EdgeMode::Lazy) {
-      LocalPlanner<CheckerValidity> local(CheckerValidity{&checker_}, p.edge_resolution);
-      sr = search_.lazy_astar(map_, start_node_, goal_node_, node_path_,
-                              [&](const DofVector& from, const DofVector& to) noexcept {
-                                return local.check_segment(from, to, false);
-                              });
-    } else {
-      sr = search_.astar(map_, start_node_, goal_node_, node_path_);
+  switch (search_stage_) {
+    case SearchStage::Start:
+      if (!map_.same_component(start_node_, goal_node_)) return search_failed(result);
+      rep.start_goal_connected = true;
+      search_stage_ = SearchStage::AStar;
+      return Status::Ok;
+    case SearchStage::AStar: {
+      const SearchResult sr = search_.astar(map_, start_node_, goal_node_, node_path_);
+      if (sr.status != Status::Ok) return sr.status;
+      if (!sr.found) return search_failed(result);
+      if (p.mode != EdgeMode::Lazy) return search_found(result);
+      search_edge_ = 1;
+      edge_started_ = false;
+      search_stage_ = SearchStage::Edges;
+      return Status::Ok;
     }
-    if (sr.status != Status::Ok) return sr.status;
-    found = sr.found;
+    case SearchStage::Edges:
+      for (; search_edge_ < node_path_.size(); ++search_edge_) {
+        const EdgeId e = search_.edge_into(node_path_[search_edge_]);
+        if (map_.edge_state(e) == EdgeState::Valid) continue;
+        LocalPlanner<CheckerValidity> local(CheckerValidity{&checker_}, p.edge_resolution);
+        if (!edge_started_) {
+          // Both ends are nodes, known valid.
+          local.begin_segment(edge_progress_, map_.config(node_path_[search_edge_ - 1]),
+                              map_.config(node_path_[search_edge_]), false);
+          edge_started_ = true;
+        }
+        const SegmentState st = local.advance_segment(edge_progress_, left);
+        if (st == SegmentState::Pending) return Status::Ok;  // out of allowance: resume here
+        edge_started_ = false;
+        map_.set_edge_state(e, st == SegmentState::Free ? EdgeState::Valid : EdgeState::Invalid);
+        if (st != SegmentState::Free) search_stage_ = SearchStage::AStar;
+        return Status::Ok;
+      }
+      return search_found(result);
   }
-  if (found) {
-    const Status st = waypoints_from_nodes(map_, node_path_, result.path);
-    if (st != Status::Ok) return st;
-    result.solved = true;
-    result.dimension = j_;
-    phase_ = Phase::Done;
-    return Status::Ok;
-  }
+  return Status::Ok;
+}
+
+template <int MaxNodes, int MaxEdges>
+Status PmdPlanner<MaxNodes, MaxEdges>::search_found(PlanResult& result) noexcept {
+  const Status st = waypoints_from_nodes(map_, node_path_, result.path);
+  if (st != Status::Ok) return st;
+  result.solved = true;
+  result.dimension = j_;
+  const PlannerParams& p = req_.params;
+  smooth_local_ = LocalPlanner<CheckerValidity>(CheckerValidity{&checker_}, p.edge_resolution);
+  ShortcutOptions options;
+  options.max_attempts = p.smoothing && result.path.size() > 2 ? p.smoothing_attempts : 0;
+  smoothing_.begin(result.path, smooth_local_, rng_, options);
+  phase_ = Phase::Smooth;
+  return Status::Ok;
+}
+
+template <int MaxNodes, int MaxEdges>
+Status PmdPlanner<MaxNodes, MaxEdges>::search_failed(PlanResult& result) noexcept {
   const int last = req_.params.max_dimension > 0 && req_.params.max_dimension < checker_.space().hand_dims()
                        ? req_.params.max_dimension
                        : checker_.space().hand_dims();
@@ -445,14 +498,23 @@ Status PmdPlanner<MaxNodes, MaxEdges>::search_unit(PlanResult& result) noexcept 
   return Status::Ok;
 }
 
+// Shortcut smoothing of the found path (query.hpp's finish_path, resumable).
+template <int MaxNodes, int MaxEdges>
+Status PmdPlanner<MaxNodes, MaxEdges>::smooth_unit(PlanResult& result, std::int64_t left) noexcept {
+  if (smoothing_.advance(left) == Status::InProgress) return Status::Ok;
+  result.smoothed = smoothing_.result().status == Status::Ok && smoothing_.result().shortcuts > 0;
+  measure_path(checker_, result);
+  phase_ = Phase::Done;
+  return Status::Ok;
+}
+
 template <int MaxNodes, int MaxEdges>
 Status PmdPlanner<MaxNodes, MaxEdges>::finish(PlanResult& result, Status st) noexcept {
   phase_ = Phase::Done;
   result.nodes = map_.node_count();
   result.edges = map_.edge_count();
   if (st == Status::Ok && result.solved) {
-    finish_path(checker_, req_.params, rng_, result);
-    result.status = Status::Ok;
+    result.status = Status::Ok;  // smoothed and measured by smooth_unit
   } else {
     result.solved = false;
     result.status = st == Status::Ok ? Status::NoPath : st;

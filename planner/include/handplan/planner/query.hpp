@@ -33,6 +33,10 @@ struct CheckerValidity {
   bool operator()(const DofVector& x) const noexcept { return checker->valid(x); }
 };
 
+// Fills result.path_length (DESIGN.md's metric: normalized joint units over
+// the arm joints and the 13 hand DOF).
+void measure_path(const ConfigChecker& checker, PlanResult& result) noexcept;
+
 // Shortcut-smooths `path` (planning coordinates) and fills result.path_length.
 void finish_path(ConfigChecker& checker, const PlannerParams& params, Rng& rng, PlanResult& result) noexcept;
 

@@ -38,19 +38,54 @@ struct ShortcutResult {
   double length_after = 0.0;
 };
 
+// The shortcut smoothing as a resumable run, for planners that spread their
+// work over bounded steps: begin(), then advance(max_checks) until it
+// returns Ok. The same draws and checks in the same order as shortcut_path().
 template <std::size_t N, class Validity, class Distance>
-ShortcutResult shortcut_path(WaypointPath<N>& path, LocalPlanner<Validity, Distance>& planner, Rng& rng,
-                             const ShortcutOptions& options = ShortcutOptions{}) noexcept {
-  ShortcutResult result;
-  const Distance& distance = planner.distance();
-  if (path.size() == 0 || options.max_attempts < 0 || !(options.min_improvement >= 0.0)) {
-    result.status = Status::InvalidArgument;
-    return result;
-  }
-  const std::int64_t checks_before = planner.checks();
-  result.length_before = path_length(path, distance);
-  result.length_after = result.length_before;
+class ShortcutRun {
+ public:
+  using Planner = LocalPlanner<Validity, Distance>;
 
+  // Binds the path, planner and rng (all must outlive the run). The result's
+  // status is InvalidArgument (and advance() returns it) for an empty path or
+  // bad options.
+  void begin(WaypointPath<N>& path, Planner& planner, Rng& rng, const ShortcutOptions& options) noexcept {
+    path_ = &path;
+    planner_ = &planner;
+    rng_ = &rng;
+    options_ = options;
+    result_ = ShortcutResult{};
+    stage_ = Stage::Draw;
+    if (path.size() == 0 || options.max_attempts < 0 || !(options.min_improvement >= 0.0)) {
+      result_.status = Status::InvalidArgument;
+      stage_ = Stage::Done;
+      return;
+    }
+    checks_before_ = planner.checks();
+    result_.length_before = path_length(path, planner.distance());
+    result_.length_after = result_.length_before;
+  }
+
+  // At most max_checks more validity checks (0: no limit; at least one when
+  // any is due). InProgress, or the run's final status (result() filled).
+  Status advance(std::int64_t max_checks) noexcept {
+    const std::int64_t stop_at = max_checks > 0 ? planner_->checks() + max_checks : -1;
+    while (stage_ != Stage::Done) {
+      if (stop_at >= 0 && planner_->checks() >= stop_at) return Status::InProgress;
+      const std::int64_t left = stop_at >= 0 ? stop_at - planner_->checks() : 0;
+      switch (stage_) {
+        case Stage::Draw: draw(); break;
+        case Stage::Check: check(left); break;
+        case Stage::Done: break;
+      }
+    }
+    return result_.status;
+  }
+
+  const ShortcutResult& result() const noexcept { return result_; }
+
+ private:
+  enum class Stage : std::uint8_t { Draw, Check, Done };
   // A point on the path: waypoint `index` itself (snapped), or the point at
   // parameter t on the segment index -> index + 1.
   struct PathPoint {
@@ -58,10 +93,12 @@ ShortcutResult shortcut_path(WaypointPath<N>& path, LocalPlanner<Validity, Dista
     bool snapped;
     double t;
   };
-  auto locate = [&](double s) noexcept {
+
+  PathPoint locate(double s) const noexcept {
+    const WaypointPath<N>& path = *path_;
     const std::size_t last = path.size() - 1;
     for (std::size_t i = 0; i < last; ++i) {
-      const double length = distance(path[i], path[i + 1]);
+      const double length = planner_->distance()(path[i], path[i + 1]);
       if (s <= length || i + 1 == last) {
         if (s <= kShortcutSnap) return PathPoint{i, true, 0.0};
         if (length - s <= kShortcutSnap) return PathPoint{i + 1, true, 0.0};
@@ -70,66 +107,145 @@ ShortcutResult shortcut_path(WaypointPath<N>& path, LocalPlanner<Validity, Dista
       s -= length;
     }
     return PathPoint{last, true, 0.0};
-  };
+  }
 
-  for (; result.attempts < options.max_attempts; ++result.attempts) {
+  void finish() noexcept {
+    result_.length_after = path_length(*path_, planner_->distance());
+    result_.checks = planner_->checks() - checks_before_;
+    stage_ = Stage::Done;
+  }
+
+  // Draws the next attempt's two points; stays in Draw for an attempt that
+  // needs no check (nothing to cut, no gain).
+  void draw() noexcept {
+    WaypointPath<N>& path = *path_;
+    const Distance& distance = planner_->distance();
+    if (result_.attempts >= options_.max_attempts || path.size() < 3) {  // a single segment is already straight
+      finish();
+      return;
+    }
+    ++result_.attempts;
     const std::size_t n = path.size();
-    if (n < 3) break;  // a single segment is already straight
     const double total = path_length(path, distance);
-    double s1 = rng.uniform() * total;
-    double s2 = rng.uniform() * total;
+    double s1 = rng_->uniform() * total;
+    double s2 = rng_->uniform() * total;
     if (s2 < s1) {
       const double tmp = s1;
       s1 = s2;
       s2 = tmp;
     }
-    const PathPoint pa = locate(s1);
-    const PathPoint pb = locate(s2);
+    pa_ = locate(s1);
+    pb_ = locate(s2);
     // Kept: waypoints 0..keep_to, then [a], [b], then resume..n-1.
-    const std::size_t keep_to = pa.index;
-    const std::size_t resume = pb.snapped ? pb.index : pb.index + 1;
-    if (resume < keep_to + 2) continue;  // nothing to cut out
-    const std::size_t inserted = (pa.snapped ? 0u : 1u) + (pb.snapped ? 0u : 1u);
-    const std::size_t removed = resume - keep_to - 1;
-    const std::size_t new_size = n - removed + inserted;
-    if (new_size > N) continue;
-
-    const DofVector a = pa.snapped ? path[pa.index] : DofVector(path[pa.index] + pa.t * (path[pa.index + 1] - path[pa.index]));
-    const DofVector b = pb.snapped ? path[pb.index] : DofVector(path[pb.index] + pb.t * (path[pb.index + 1] - path[pb.index]));
-
+    keep_to_ = pa_.index;
+    resume_ = pb_.snapped ? pb_.index : pb_.index + 1;
+    if (resume_ < keep_to_ + 2) return;  // nothing to cut out
+    const std::size_t inserted = (pa_.snapped ? 0u : 1u) + (pb_.snapped ? 0u : 1u);
+    const std::size_t removed = resume_ - keep_to_ - 1;
+    new_size_ = n - removed + inserted;
+    if (new_size_ > N) return;
+    a_ = pa_.snapped ? path[pa_.index] : DofVector(path[pa_.index] + pa_.t * (path[pa_.index + 1] - path[pa_.index]));
+    b_ = pb_.snapped ? path[pb_.index] : DofVector(path[pb_.index] + pb_.t * (path[pb_.index + 1] - path[pb_.index]));
     double old_length = 0.0;
-    for (std::size_t m = keep_to; m < resume; ++m) old_length += distance(path[m], path[m + 1]);
-    double new_length = distance(a, b);
-    if (!pa.snapped) new_length += distance(path[keep_to], a);
-    if (!pb.snapped) new_length += distance(b, path[resume]);
-    if (!(new_length < old_length - options.min_improvement)) continue;
-
-    // Cheapest rejections first: the new points, then the shortcut, then the
-    // pieces of old segments that become segments of their own.
-    if (!pa.snapped && !planner.check_state(a)) continue;
-    if (!pb.snapped && !planner.check_state(b)) continue;
-    if (!planner.check_segment(a, b, false)) continue;
-    if (!pa.snapped && !planner.check_segment(path[keep_to], a, false)) continue;
-    if (!pb.snapped && !planner.check_segment(b, path[resume], false)) continue;
-
-    // Move the tail path[resume..n-1] to start at keep_to + 1 + inserted.
-    const std::size_t tail = n - resume;
-    const std::size_t dest = keep_to + 1 + inserted;
-    if (dest < resume) {
-      for (std::size_t j = 0; j < tail; ++j) path[dest + j] = path[resume + j];
-      path.resize(new_size);
-    } else if (dest > resume) {
-      path.resize(new_size);
-      for (std::size_t j = tail; j-- > 0;) path[dest + j] = path[resume + j];
-    }
-    std::size_t w = keep_to + 1;
-    if (!pa.snapped) path[w++] = a;
-    if (!pb.snapped) path[w++] = b;
-    ++result.shortcuts;
+    for (std::size_t m = keep_to_; m < resume_; ++m) old_length += distance(path[m], path[m + 1]);
+    double new_length = distance(a_, b_);
+    if (!pa_.snapped) new_length += distance(path[keep_to_], a_);
+    if (!pb_.snapped) new_length += distance(b_, path[resume_]);
+    if (!(new_length < old_length - options_.min_improvement)) return;
+    check_index_ = 0;
+    segment_started_ = false;
+    stage_ = Stage::Check;
   }
-  result.length_after = path_length(path, distance);
-  result.checks = planner.checks() - checks_before;
-  return result;
+
+  // Cheapest rejections first: the new points, then the shortcut, then the
+  // pieces of old segments that become segments of their own.
+  void check(std::int64_t left) noexcept {
+    const WaypointPath<N>& path = *path_;
+    for (; check_index_ < 5; ++check_index_, segment_started_ = false) {
+      switch (check_index_) {
+        case 0:
+          if (!pa_.snapped && !planner_->check_state(a_)) return reject();
+          if (left > 0 && !pa_.snapped && --left == 0) return next_and_pause();
+          break;
+        case 1:
+          if (!pb_.snapped && !planner_->check_state(b_)) return reject();
+          if (left > 0 && !pb_.snapped && --left == 0) return next_and_pause();
+          break;
+        default: {
+          const bool needed = check_index_ == 2 || (check_index_ == 3 ? !pa_.snapped : !pb_.snapped);
+          if (!needed) break;
+          if (!segment_started_) {
+            if (check_index_ == 2) planner_->begin_segment(segment_, a_, b_, false);
+            if (check_index_ == 3) planner_->begin_segment(segment_, path[keep_to_], a_, false);
+            if (check_index_ == 4) planner_->begin_segment(segment_, b_, path[resume_], false);
+            segment_started_ = true;
+          }
+          const std::int64_t before = planner_->checks();
+          const SegmentState st = planner_->advance_segment(segment_, left);
+          if (st == SegmentState::Blocked) return reject();
+          if (st == SegmentState::Pending) return;  // out of budget: resume here
+          if (left > 0) {
+            left -= planner_->checks() - before;
+            if (left <= 0) return next_and_pause();
+          }
+          break;
+        }
+      }
+    }
+    apply();
+  }
+
+  void next_and_pause() noexcept {
+    ++check_index_;
+    segment_started_ = false;
+    if (check_index_ >= 5) apply();
+  }
+  void reject() noexcept { stage_ = Stage::Draw; }
+
+  void apply() noexcept {
+    WaypointPath<N>& path = *path_;
+    const std::size_t n = path.size();
+    const std::size_t inserted = (pa_.snapped ? 0u : 1u) + (pb_.snapped ? 0u : 1u);
+    // Move the tail path[resume..n-1] to start at keep_to + 1 + inserted.
+    const std::size_t tail = n - resume_;
+    const std::size_t dest = keep_to_ + 1 + inserted;
+    if (dest < resume_) {
+      for (std::size_t j = 0; j < tail; ++j) path[dest + j] = path[resume_ + j];
+      path.resize(new_size_);
+    } else if (dest > resume_) {
+      path.resize(new_size_);
+      for (std::size_t j = tail; j-- > 0;) path[dest + j] = path[resume_ + j];
+    }
+    std::size_t w = keep_to_ + 1;
+    if (!pa_.snapped) path[w++] = a_;
+    if (!pb_.snapped) path[w++] = b_;
+    ++result_.shortcuts;
+    stage_ = Stage::Draw;
+  }
+
+  WaypointPath<N>* path_ = nullptr;
+  Planner* planner_ = nullptr;
+  Rng* rng_ = nullptr;
+  ShortcutOptions options_;
+  ShortcutResult result_;
+  Stage stage_ = Stage::Done;
+  std::int64_t checks_before_ = 0;
+  PathPoint pa_{0, true, 0.0}, pb_{0, true, 0.0};
+  std::size_t keep_to_ = 0, resume_ = 0, new_size_ = 0;
+  DofVector a_, b_;
+  int check_index_ = 0;          // 0 a, 1 b, 2 a-b, 3 keep_to-a, 4 b-resume
+  bool segment_started_ = false;
+  SegmentProgress segment_;
+};
+
+// The whole smoothing at once.
+template <std::size_t N, class Validity, class Distance>
+ShortcutResult shortcut_path(WaypointPath<N>& path, LocalPlanner<Validity, Distance>& planner, Rng& rng,
+                             const ShortcutOptions& options = ShortcutOptions{}) noexcept {
+  ShortcutRun<N, Validity, Distance> run;
+  run.begin(path, planner, rng, options);
+  run.advance(0);
+  return run.result();
 }
 
 }  // namespace handplan
