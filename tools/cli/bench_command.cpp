@@ -7,6 +7,7 @@
 #include <memory>
 
 #include "commands.hpp"
+#include "naturalness.hpp"
 #include "run_planner.hpp"
 
 namespace handplan::cli {
@@ -69,6 +70,7 @@ int run_bench(BenchOptions opt) {
       }
       for (const auto& mode : opt.modes) {
         std::vector<double> times, nodes, checks, lengths, dims;
+        io::NaturalnessTally naturalness;  // hand postures vs the PMD 1-2 plane (naturalness.hpp)
         int solved = 0;
         for (int seed = 1; seed <= opt.runs; ++seed) {
           PlannerParams params = s.params;
@@ -86,6 +88,7 @@ int run_bench(BenchOptions opt) {
             ++solved;
             lengths.push_back(run.result.path_length);
             dims.push_back(run.result.dimension);
+            naturalness.add(io::path_naturalness(*s.robot, run.result.path.data(), run.result.path.size()));
           }
           std::cerr << "\r" << stem(file) << " " << planner << " " << mode << ": " << seed << "/" << opt.runs << std::flush;
         }
@@ -101,7 +104,9 @@ int run_bench(BenchOptions opt) {
                               {"median_nodes", quantile(nodes, 0.5)},
                               {"median_checks", quantile(checks, 0.5)},
                               {"median_path_length", lengths.empty() ? nlohmann::json(nullptr) : nlohmann::json(quantile(lengths, 0.5))},
-                              {"median_dimension", dims.empty() || planner != "pmd" ? nlohmann::json(nullptr) : nlohmann::json(quantile(dims, 0.5))}};
+                              {"median_dimension", dims.empty() || planner != "pmd" ? nlohmann::json(nullptr) : nlohmann::json(quantile(dims, 0.5))},
+                              {"naturalness_mean", naturalness.paths == 0 ? nlohmann::json(nullptr) : nlohmann::json(naturalness.mean())},
+                              {"naturalness_max", naturalness.paths == 0 ? nlohmann::json(nullptr) : nlohmann::json(naturalness.max)}};
         rows.push_back(row);
         if (!opt.json) {
           std::cout << std::left << std::setw(20) << stem(file) << std::setw(6) << planner << std::setw(6) << mode
