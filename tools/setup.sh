@@ -8,6 +8,7 @@ packages=(
   cmake ninja-build g++ make pkg-config git
   libeigen3-dev libccd-dev doctest-dev
   nlohmann-json3-dev libcli11-dev libbenchmark-dev libqhull-dev
+  libompl-dev  # optional for the build: handplan-ompl-bench (tools/ompl_bench/)
 )
 
 missing=()
