@@ -43,9 +43,22 @@ if(HANDPLAN_BUILD_TOOLS)
   string(STRIP "${_hp_emulator} $<TARGET_FILE:handplan>" _hp_cli)
   target_compile_definitions(handplan_tests_tools PRIVATE HANDPLAN_CLI="${_hp_cli}")
   add_dependencies(handplan_tests_tools handplan)
+  # handplan-ompl-bench's test (test_ompl_bench.cpp) exists only where the
+  # program is built (libompl-dev found, tools/ompl_bench/CMakeLists.txt).
+  if(TARGET handplan-ompl-bench)
+    target_compile_definitions(handplan_tests_tools PRIVATE HANDPLAN_OMPL_BENCH="$<TARGET_FILE:handplan-ompl-bench>")
+    add_dependencies(handplan_tests_tools handplan-ompl-bench)
+  endif()
   # The firmware image's scenario and printing code, checked on this machine.
   target_link_libraries(handplan_tests_tools PRIVATE handplan_firmware_host)
   handplan_test_suite(sil LIBS handplan::sim handplan::planner handplan_io handplan_sil_rig LABELS sil)
+endif()
+add_subdirectory(c_api)
+# The 1 kHz controller process, run for real (it sleeps on the wall clock: the
+# default scenario takes ~9 s); exit 0 = goal reached without contact.
+if(HANDPLAN_BUILD_TOOLS)
+  add_test(NAME controller.default_run COMMAND handplan-controller --no-realtime)
+  set_tests_properties(controller.default_run PROPERTIES LABELS "sil;controller" TIMEOUT 300)
 endif()
 # The installed package test builds a consumer without the sanitizer flags the
 # instrumented archives need, so it runs in the normal build only; and with the

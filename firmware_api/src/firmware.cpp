@@ -47,10 +47,10 @@ struct Context {
   hal::RobotHal devices;
   MotionLimits limits;
   double period = 1e-3;
-  double following_error_limit = 0.05;
+  double following_error_limit = 0.02;
   int following_error_cycles = 3;
   double start_tolerance = 0.01;
-  double rest_velocity = 0.005;
+  double rest_velocity = 0.03;
   int max_nodes = kNodes;
   int max_waypoints = kWaypoints;
   int max_obstacles = kMaxObstacles;
@@ -153,6 +153,13 @@ void gather(Context& c) noexcept {
 // measurements that are not numbers.
 handplan_status detect_fault(Context& c, hal::HalStatus read_status, hal::FaultFlags* flags, int* joint) noexcept {
   *joint = -1;
+  // A device that does not reply leaves its heartbeat where it was (watched
+  // on every tick: at_rest() needs to know which devices it can see).
+  const bool arm_alive = device_reports(c.measured.arm_status) ? c.arm_heartbeat.update(c.measured.arm.device.heartbeat)
+                                                                : c.arm_heartbeat.miss();
+  const bool hand_alive = device_reports(c.measured.hand_status)
+                              ? c.hand_heartbeat.update(c.measured.hand.device.heartbeat)
+                              : c.hand_heartbeat.miss();
   const hal::FaultFlags all = hal::robot_faults(c.measured);
   *flags = all;
   if (read_status == hal::HalStatus::EStop || c.measured.estop || hal::has(all, hal::Fault::EStop)) {
@@ -174,12 +181,6 @@ handplan_status detect_fault(Context& c, hal::HalStatus read_status, hal::FaultF
       read_status == hal::HalStatus::InvalidArgument) {
     return HANDPLAN_ERR_HAL;  // a device in trouble that names no cause
   }
-  // A device that does not reply leaves its heartbeat where it was.
-  const bool arm_alive = device_reports(c.measured.arm_status) ? c.arm_heartbeat.update(c.measured.arm.device.heartbeat)
-                                                                : c.arm_heartbeat.miss();
-  const bool hand_alive = device_reports(c.measured.hand_status)
-                              ? c.hand_heartbeat.update(c.measured.hand.device.heartbeat)
-                              : c.hand_heartbeat.miss();
   if (!arm_alive || !hand_alive) return HANDPLAN_FAULT_HEARTBEAT;
   for (int i = 0; i < c.dofs; ++i) {
     if (!std::isfinite(c.q[static_cast<std::size_t>(i)]) || !std::isfinite(c.qd[static_cast<std::size_t>(i)])) {
@@ -190,9 +191,15 @@ handplan_status detect_fault(Context& c, hal::HalStatus read_status, hal::FaultF
   return HANDPLAN_OK;
 }
 
+// Every joint of the devices that sent fresh values this tick is slower than
+// rest_velocity. A device that is silent (lost communication) is left out:
+// its own watchdog stops it, and its last values say nothing of now.
 bool at_rest(const Context& c) noexcept {
+  const bool arm_fresh = c.arm_heartbeat.stale_cycles() == 0;
+  const bool hand_fresh = c.hand_heartbeat.stale_cycles() == 0;
   for (int i = 0; i < c.dofs; ++i) {
-    if (std::fabs(c.qd[static_cast<std::size_t>(i)]) > c.rest_velocity) return false;
+    const bool fresh = i < c.robot.arm_dofs ? arm_fresh : hand_fresh;
+    if (fresh && std::fabs(c.qd[static_cast<std::size_t>(i)]) > c.rest_velocity) return false;
   }
   return true;
 }
@@ -374,6 +381,37 @@ hal::HalStatus first_read(Context& c) noexcept {
   return st;
 }
 
+// The nearest hand posture the PMD map reaches (least squares per glove
+// coordinate over the DOF it drives; held DOF at their offset), for a start
+// taken from the measured position: sensor noise and tracking error put a
+// measured hand slightly off the map's subspace. Joint values in rad, the arm
+// unchanged; every value clamped into its range.
+void project_onto_map(const RobotModel& robot, const double* q, DofVector& out) noexcept {
+  const PmdModel& pmd = robot.pmd;
+  const int a = robot.arm_dofs;
+  out.resize(robot.dof_count);
+  HandVector hand;
+  for (int d = 0; d < kHandDofs; ++d) hand[d] = normalize(robot.dofs[static_cast<std::size_t>(a + d)], q[a + d]);
+  PmdVector num = PmdVector::Zero(pmd.dims), den = PmdVector::Zero(pmd.dims);
+  for (int d = 0; d < kHandDofs; ++d) {
+    const std::size_t i = static_cast<std::size_t>(d);
+    const int coord = pmd.coordinate[i];
+    if (coord < 0) continue;
+    num[coord] += pmd.gain[i] * (hand[d] - pmd.offset[i]);
+    den[coord] += pmd.gain[i] * pmd.gain[i];
+  }
+  PmdVector glove(pmd.dims);
+  for (int k = 0; k < pmd.dims; ++k) glove[k] = den[k] > 0.0 ? num[k] / den[k] : 0.0;
+  HandVector back;
+  hand_from_glove(pmd, glove, back);
+  for (int i = 0; i < robot.dof_count; ++i) {
+    const DofModel& dof = robot.dofs[static_cast<std::size_t>(i)];
+    double v = i < a ? q[i] : denormalize(dof, back[i - a]);
+    v = v < dof.lower ? dof.lower : (v > dof.upper ? dof.upper : v);
+    out[i] = v;
+  }
+}
+
 bool limits_ok_for_write(const Context& c) noexcept {
   for (int i = 0; i < c.dofs; ++i) {
     if (!std::isfinite(c.setpoint[static_cast<std::size_t>(i)]) || !std::isfinite(c.feed[static_cast<std::size_t>(i)])) {
@@ -397,11 +435,11 @@ void handplan_default_config(handplan_config* config) {
   *config = handplan_config{};
   config->abi_version = HANDPLAN_ABI_VERSION;
   config->period = 1e-3;
-  config->following_error_limit = 0.05;
+  config->following_error_limit = 0.02;
   config->following_error_cycles = 3;
   config->heartbeat_timeout_cycles = 20;
   config->start_tolerance = 0.01;
-  config->rest_velocity = 0.005;
+  config->rest_velocity = 0.03;
 }
 
 handplan_status handplan_build_capacities(handplan_capacities* out) {
@@ -530,17 +568,18 @@ handplan_status handplan_plan_begin(const handplan_plan_request* request) {
   r.start.resize(c.dofs);
   r.goal.resize(c.dofs);
   for (int i = 0; i < c.dofs; ++i) {
-    const std::size_t k = static_cast<std::size_t>(i);
     r.goal[i] = request->goal[i];
-    if (request->start != nullptr) {
-      r.start[i] = request->start[i];
-    } else {
-      // The measured position, inside the ranges (sensor noise at a bound
-      // must not make the start "out of range").
-      const DofModel& d = c.robot.dofs[k];
-      const double v = c.q[k];
-      r.start[i] = v < d.lower ? d.lower : (v > d.upper ? d.upper : v);
-    }
+    if (request->start != nullptr) r.start[i] = request->start[i];
+  }
+  if (request->start == nullptr) {
+    // From where the robot is: the measured position, moved onto the PMD map
+    // and into the ranges when that is within start_tolerance of it (else as
+    // measured, and begin() says what is wrong with it).
+    DofVector projected;
+    project_onto_map(c.robot, c.q.data(), projected);
+    double moved = 0.0;
+    for (int i = 0; i < c.dofs; ++i) moved = std::fmax(moved, std::fabs(projected[i] - c.q[static_cast<std::size_t>(i)]));
+    for (int i = 0; i < c.dofs; ++i) r.start[i] = moved <= c.start_tolerance ? projected[i] : c.q[static_cast<std::size_t>(i)];
   }
   r.params.seed = request->seed;
   r.params.max_checks = request->max_checks;
@@ -550,7 +589,8 @@ handplan_status handplan_plan_begin(const handplan_plan_request* request) {
   r.cancel = &c.cancel;
   c.plan_status = c.planner.begin(r, c.result);
   if (c.plan_status != Status::InProgress && c.plan_status != Status::Ok) {
-    return to_c(c.plan_status);  // a bad query: begin() said why
+    c.plan_begun = false;  // a bad query is no query
+    return to_c(c.plan_status);  // begin() said why
   }
   c.plan_status = Status::InProgress;
   return HANDPLAN_OK;

@@ -78,8 +78,8 @@ typedef struct handplan_config {
 } handplan_config;
 
 /* Fills *config with abi_version and the defaults: period 0.001 s, following
- * error 0.05 rad for 3 cycles, heartbeat timeout 20 cycles, start tolerance
- * 0.01 rad, rest velocity 0.005 rad/s, capacities 0 (the build's); robot,
+ * error 0.02 rad for 3 cycles, heartbeat timeout 20 cycles, start tolerance
+ * 0.01 rad, rest velocity 0.03 rad/s (above the sensors' velocity noise), capacities 0 (the build's); robot,
  * hal and the limits NULL (the caller must set them). */
 void handplan_default_config(handplan_config* config);
 /* The capacities this build was compiled with. */
@@ -131,7 +131,8 @@ typedef enum handplan_edge_mode {
 
 typedef struct handplan_plan_request {
   int abi_version;           /* HANDPLAN_ABI_VERSION */
-  const double* start;       /* dof_count values; NULL: the robot's measured position */
+  const double* start;       /* dof_count values; NULL: the measured position, moved onto the
+                                PMD map and into the ranges if that is within start_tolerance */
   const double* goal;        /* dof_count values */
   int dof_count;             /* arm_dofs + 13 */
   uint64_t seed;             /* the planner's random stream: same seed, same path */

@@ -1,0 +1,90 @@
+# The bare-metal firmware image for QEMU's mps2-an500 board (Cortex-M7), built
+# in a cortex-m7.cmake configure (docs/CROSS.md):
+#  - the scenario and its robot are generated from config/*.json at build time
+#    by handplan_embed_scenario (tools/cross/), a HOST program: taken from
+#    HANDPLAN_EMBED_SCENARIO if given (CI passes the release build's), else
+#    built here by a nested host configure of this source tree (ExternalProject,
+#    host compiler, only that target);
+#  - the link proves the image uses no heap: every allocation entry point of
+#    newlib and libstdc++ is --wrap'ed to an undefined __wrap_ symbol, and a
+#    configure-time check shows that a heap call then fails to link.
+include(ExternalProject)
+
+set(HANDPLAN_FIRMWARE_SCENARIO "${PROJECT_SOURCE_DIR}/config/scenarios/iros09-scenario1.json" CACHE FILEPATH
+    "Scenario compiled into the firmware image")
+set(HANDPLAN_FIRMWARE_NODES 1024 CACHE STRING "Roadmap node capacity of the firmware image")
+set(HANDPLAN_FIRMWARE_EDGES 8192 CACHE STRING "Roadmap edge capacity of the firmware image")
+set(HANDPLAN_EMBED_SCENARIO "" CACHE FILEPATH
+    "A host build of handplan_embed_scenario (empty: build one with the host compiler)")
+set(HANDPLAN_HOST_TOOLS_JOBS 1 CACHE STRING "Parallel jobs of the nested host build of the generator")
+
+# ---- the host generator ------------------------------------------------------
+if(HANDPLAN_EMBED_SCENARIO)
+  set(_hp_gen "${HANDPLAN_EMBED_SCENARIO}")
+  set(_hp_gen_target "")
+else()
+  set(_hp_host_dir "${CMAKE_BINARY_DIR}/host-tools")
+  set(_hp_gen "${_hp_host_dir}/tools/cross/handplan_embed_scenario")
+  ExternalProject_Add(handplan_host_tools
+    SOURCE_DIR "${PROJECT_SOURCE_DIR}"
+    BINARY_DIR "${_hp_host_dir}"
+    CMAKE_ARGS -DCMAKE_BUILD_TYPE=Release -DHANDPLAN_BUILD_TESTS=OFF -DHANDPLAN_BUILD_BENCHMARKS=OFF
+               -DHANDPLAN_BUILD_OMPL_BENCH=OFF -DHANDPLAN_WERROR=${HANDPLAN_WERROR}
+    BUILD_COMMAND ${CMAKE_COMMAND} --build "${_hp_host_dir}" --target handplan_embed_scenario
+                  --parallel ${HANDPLAN_HOST_TOOLS_JOBS}
+    BUILD_BYPRODUCTS "${_hp_gen}"
+    INSTALL_COMMAND ""
+    BUILD_ALWAYS ON)
+  set(_hp_gen_target handplan_host_tools)
+endif()
+
+# ---- the embedded scenario, generated from JSON -------------------------------
+set(_hp_gen_dir "${CMAKE_CURRENT_BINARY_DIR}/embedded")
+file(GLOB _hp_robot_files CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/config/robots/*.json")
+add_custom_command(
+  OUTPUT "${_hp_gen_dir}/embedded_scenario.hpp" "${_hp_gen_dir}/embedded_scenario.cpp"
+  COMMAND ${CMAKE_COMMAND} -E make_directory "${_hp_gen_dir}"
+  COMMAND "${_hp_gen}" "${HANDPLAN_FIRMWARE_SCENARIO}" --out-dir "${_hp_gen_dir}"
+  DEPENDS "${_hp_gen}" ${_hp_gen_target} "${HANDPLAN_FIRMWARE_SCENARIO}" ${_hp_robot_files}
+  COMMENT "Generating the embedded scenario from ${HANDPLAN_FIRMWARE_SCENARIO}"
+  VERBATIM)
+
+# ---- the no-heap link ----------------------------------------------------------
+# 32-bit ARM: size_t is unsigned int, so operator new(size_t) is _Znwj.
+set(HANDPLAN_HEAP_SYMBOLS
+  malloc free calloc realloc reallocf reallocarray memalign aligned_alloc posix_memalign valloc pvalloc
+  _malloc_r _free_r _calloc_r _realloc_r _reallocf_r _memalign_r _valloc_r _pvalloc_r _cfree_r
+  _sbrk _sbrk_r
+  _Znwj _Znaj _ZnwjRKSt9nothrow_t _ZnajRKSt9nothrow_t
+  _ZnwjSt11align_val_t _ZnajSt11align_val_t _ZnwjSt11align_val_tRKSt9nothrow_t _ZnajSt11align_val_tRKSt9nothrow_t
+  _ZdlPv _ZdaPv _ZdlPvj _ZdaPvj _ZdlPvRKSt9nothrow_t _ZdaPvRKSt9nothrow_t
+  _ZdlPvSt11align_val_t _ZdaPvSt11align_val_t _ZdlPvjSt11align_val_t _ZdaPvjSt11align_val_t
+  _ZdlPvSt11align_val_tRKSt9nothrow_t _ZdaPvSt11align_val_tRKSt9nothrow_t)
+set(_hp_wrap_options "")
+foreach(_sym IN LISTS HANDPLAN_HEAP_SYMBOLS)
+  list(APPEND _hp_wrap_options "-Wl,--wrap=${_sym}")
+endforeach()
+set(_hp_ld "${CMAKE_CURRENT_SOURCE_DIR}/mps2_an500.ld")
+
+# The proof must bite: the same link options with one call into the heap must
+# fail, naming the wrapped symbol; the same program without it must link.
+include(${CMAKE_CURRENT_SOURCE_DIR}/no_heap_check.cmake)
+handplan_check_no_heap_link("${_hp_wrap_options}")
+
+# ---- the image -------------------------------------------------------------------
+add_executable(handplan_mps2_an500
+  startup.cpp board.cpp semihosting.cpp decimal.cpp json_writer.cpp plan_json.cpp main.cpp
+  "${_hp_gen_dir}/embedded_scenario.cpp")
+set_target_properties(handplan_mps2_an500 PROPERTIES SUFFIX ".elf" LINK_DEPENDS "${_hp_ld}")
+target_include_directories(handplan_mps2_an500 PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}" "${_hp_gen_dir}")
+target_compile_definitions(handplan_mps2_an500 PRIVATE
+  HANDPLAN_IMAGE_NODES=${HANDPLAN_FIRMWARE_NODES} HANDPLAN_IMAGE_EDGES=${HANDPLAN_FIRMWARE_EDGES})
+target_link_libraries(handplan_mps2_an500 PRIVATE handplan::planner handplan::firmware_api)
+handplan_strict_warnings(handplan_mps2_an500)
+target_link_options(handplan_mps2_an500 PRIVATE
+  "-T${_hp_ld}" "-Wl,-Map=$<TARGET_FILE_DIR:handplan_mps2_an500>/handplan_mps2_an500.map"
+  ${_hp_wrap_options})
+find_program(HANDPLAN_ARM_SIZE arm-none-eabi-size REQUIRED)
+add_custom_command(TARGET handplan_mps2_an500 POST_BUILD
+  COMMAND "${HANDPLAN_ARM_SIZE}" "$<TARGET_FILE:handplan_mps2_an500>"
+  VERBATIM)
