@@ -122,7 +122,7 @@ int main(int argc, char** argv) {
   following.reserve(static_cast<std::size_t>(max_cycles));
 
   enum class Phase { Plan, Execute, Done, Failed } phase = Phase::Plan;
-  std::int64_t misses = 0, cycles = 0, plan_begin_cycle = 0, plan_end_cycle = -1, exec_begin_cycle = -1;
+  std::int64_t misses = 0, plan_misses = 0, cycles = 0, plan_begin_cycle = 0, plan_end_cycle = -1, exec_begin_cycle = -1;
   handplan_status final_status = HANDPLAN_OK;
   std::int64_t max_step_checks = 0, worst_step_checks = 0;
   Clock worst_step_time = 0;
@@ -190,7 +190,10 @@ int main(int argc, char** argv) {
 
     const Clock end = now_ns();
     cycle_work.push_back(end - t0);
-    if (end > deadline) ++misses;  // this cycle's work ran past its deadline
+    if (end > deadline) {  // this cycle's work ran past its deadline
+      ++misses;
+      if (phase == Phase::Plan || plan_end_cycle == cycles) ++plan_misses;
+    }
     const timespec wake = to_timespec(deadline);
     while (clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &wake, nullptr) != 0) {
     }
@@ -232,8 +235,8 @@ int main(int argc, char** argv) {
   std::printf("  plan-step checks: at most %lld in one step; the slowest step did %lld\n",
               static_cast<long long>(max_step_checks), static_cast<long long>(worst_step_checks));
   std::printf("  cycle work (tick + mock + plan step): median %.2f us, worst %.2f us\n", work.median_us, work.max_us);
-  std::printf("  deadline misses: %lld of %lld cycles\n", static_cast<long long>(misses),
-              static_cast<long long>(cycles));
+  std::printf("  deadline misses: %lld of %lld cycles (%lld while planning)\n", static_cast<long long>(misses),
+              static_cast<long long>(cycles), static_cast<long long>(plan_misses));
   std::printf("  final: %s, goal error %.3g mrad (true positions), contact %s\n",
               phase == Phase::Done ? "goal reached" : handplan_status_name(final_status), goal_error * 1e3,
               contact ? "YES" : "none");
