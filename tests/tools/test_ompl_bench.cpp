@@ -1,0 +1,142 @@
+// handplan-ompl-bench (tools/ompl_bench/): one cheap run (scenario 1, one
+// seed, a 1 s OMPL time limit) prints a row per planner with `handplan bench
+// --json`'s keys, exits 0, and writes its CSV and an OMPL benchmark log of the
+// layout ompl_benchmark_statistics.py reads. Compiled in only where the
+// program is built (libompl-dev found): tests/CMakeLists.txt defines
+// HANDPLAN_OMPL_BENCH then.
+#include <doctest/doctest.h>
+
+#ifdef HANDPLAN_OMPL_BENCH
+
+#include <array>
+#include <cstdio>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <string>
+#include <sys/wait.h>
+#include <vector>
+
+#include "test_support.hpp"
+
+namespace test = handplan::test;
+
+namespace {
+
+struct Run {
+  int code = -1;
+  std::string out;
+};
+
+Run run(const std::string& cmd) {
+  Run r;
+  FILE* p = popen((cmd + " 2>/dev/null").c_str(), "r");
+  REQUIRE(p != nullptr);
+  std::array<char, 4096> buf{};
+  std::size_t n = 0;
+  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), n);
+  const int status = pclose(p);
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+std::vector<std::string> lines_of(const std::string& path) {
+  std::ifstream in(path);
+  std::vector<std::string> lines;
+  std::string line;
+  while (std::getline(in, line)) lines.push_back(line);
+  return lines;
+}
+
+bool starts_with(const std::string& s, const std::string& prefix) { return s.compare(0, prefix.size(), prefix) == 0; }
+
+}  // namespace
+
+TEST_CASE("handplan-ompl-bench --json: all 7 planners on scenario 1, bench's keys, exit 0, log and CSV") {
+  const std::string scenario = test::source_dir() + "/config/scenarios/iros09-scenario1.json";
+  const std::string log = test::binary_dir() + "/ompl_bench_test.log";
+  const std::string csv = test::binary_dir() + "/ompl_bench_test.csv";
+  std::remove(log.c_str());
+  std::remove(csv.c_str());
+  const Run r = run(std::string(HANDPLAN_OMPL_BENCH) + " " + scenario + " --runs 1 --time-limit 1 --json --log " +
+                    log + " --csv " + csv);
+  REQUIRE(r.code == 0);
+  const auto rows = nlohmann::json::parse(r.out);
+  REQUIRE(rows.is_array());
+
+  // The keys of `handplan bench --json`'s rows, from the command itself.
+  const Run bench = run(std::string(HANDPLAN_CLI) + " bench " + scenario + " --planners pmd --runs 1 --json");
+  REQUIRE(bench.code == 0);
+  const auto bench_rows = nlohmann::json::parse(bench.out);
+  REQUIRE(bench_rows.size() == 1);
+  std::set<std::string> bench_keys;
+  for (const auto& item : bench_rows[0].items()) bench_keys.insert(item.key());
+  REQUIRE(bench_keys.count("naturalness_mean") == 1);
+
+  const std::vector<std::string> planners{"pmd",          "prm",             "rrtc",       "ompl-prm",
+                                          "ompl-lazyprm", "ompl-rrtconnect", "ompl-kpiece"};
+  REQUIRE(rows.size() == planners.size());
+  for (std::size_t i = 0; i < planners.size(); ++i) {
+    const auto& row = rows[i];
+    CAPTURE(row.dump());
+    CHECK(row["planner"] == planners[i]);
+    CHECK(row["scenario"] == "iros09-scenario1");
+    CHECK(row["runs"] == 1);
+    for (const auto& key : bench_keys) CHECK_MESSAGE(row.contains(key), key);
+    for (const char* key : {"pmd_time_ratio", "pmd_checks_ratio", "median_cpu_us"}) CHECK(row.contains(key));
+    const double rate = row["success_rate"].get<double>();
+    CHECK((rate == 0.0 || rate == 1.0));
+    CHECK(row["median_us"].get<double>() > 0.0);
+    CHECK(row["median_checks"].get<double>() > 0.0);  // every planner checks start and goal at least
+    if (rate == 1.0) CHECK(row["naturalness_max"].get<double>() >= row["naturalness_mean"].get<double>());
+  }
+  CHECK(rows[0]["pmd_time_ratio"].get<double>() == doctest::Approx(1.0));
+
+  // The CSV: a header and one line per run.
+  CHECK(lines_of(csv).size() == 1 + planners.size());
+
+  // The log: OMPL's header lines, then per planner its name, common
+  // properties, run properties and "1 runs", each block closed by ".".
+  const std::vector<std::string> lines = lines_of(log);
+  REQUIRE(lines.size() > 20);
+  CHECK(starts_with(lines[0], "OMPL version "));
+  CHECK(lines[1] == "Experiment iros09-scenario1");
+  CHECK(starts_with(lines[2], "Running on "));
+  CHECK(starts_with(lines[3], "Starting at "));
+  CHECK(lines[4] == "<<<|");
+  std::size_t i = 5;
+  while (i < lines.size() && lines[i] != "|>>>") ++i;
+  ++i;
+  REQUIRE(i < lines.size());
+  if (lines[i] == "<<<|") {  // the optional CPU block
+    while (i < lines.size() && lines[i] != "|>>>") ++i;
+    ++i;
+  }
+  REQUIRE(i + 8 < lines.size());
+  CHECK(lines[i++] == "1 is the random seed");
+  CHECK(lines[i++] == "1 seconds per run");
+  CHECK(starts_with(lines[i++], "0 MB per run"));
+  CHECK(lines[i++] == "1 runs per planner");
+  CHECK(lines[i++].find("seconds spent to collect the data") != std::string::npos);
+  CHECK(lines[i++] == "1 enum type");
+  CHECK(starts_with(lines[i++], "status|"));
+  REQUIRE(lines[i++] == "7 planners");
+  for (const auto& planner : planners) {
+    REQUIRE(i < lines.size());
+    CHECK(lines[i++] == planner);
+    const int common = std::stoi(lines[i++]);
+    i += static_cast<std::size_t>(common);
+    const int properties = std::stoi(lines[i++]);
+    i += static_cast<std::size_t>(properties);
+    REQUIRE(i + 2 < lines.size());
+    CHECK(lines[i++] == "1 runs");
+    // One value per property, each followed by "; ".
+    const std::string& values = lines[i++];
+    std::size_t fields = 0;
+    for (std::size_t at = values.find("; "); at != std::string::npos; at = values.find("; ", at + 2)) ++fields;
+    CHECK(fields == static_cast<std::size_t>(properties));
+    CHECK(lines[i++] == ".");
+  }
+}
+
+#endif  // HANDPLAN_OMPL_BENCH
