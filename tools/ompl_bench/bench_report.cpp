@@ -47,7 +47,7 @@ double quantile(std::vector<double> v, double q) {
 
 nlohmann::json summary_rows(const ScenarioRuns& scenario) {
   nlohmann::json rows = nlohmann::json::array();
-  double pmd_time = kNaN, pmd_checks = kNaN;
+  double pmd_time = kNaN, pmd_cpu = kNaN, pmd_checks = kNaN;
   for (const PlannerRuns& p : scenario.planners) {
     std::vector<double> times, cpu, thread_cpu, nodes, checks, lengths, dims;
     double natural_sum = 0.0, natural_max = 0.0;
@@ -68,8 +68,10 @@ nlohmann::json summary_rows(const ScenarioRuns& scenario) {
     const int runs = static_cast<int>(p.runs.size());
     const double median_time = quantile(times, 0.5);
     const double median_checks = quantile(checks, 0.5);
+    const double median_cpu = quantile(cpu, 0.5);
     if (p.planner == "pmd") {
       pmd_time = median_time;
+      pmd_cpu = median_cpu;
       pmd_checks = median_checks;
     }
     nlohmann::json row = {
@@ -86,13 +88,14 @@ nlohmann::json summary_rows(const ScenarioRuns& scenario) {
         {"median_dimension", number_or_null(p.planner == "pmd" ? quantile(dims, 0.5) : kNaN)},
         {"naturalness_mean", solved > 0 ? nlohmann::json(natural_sum / solved) : nlohmann::json(nullptr)},
         {"naturalness_max", solved > 0 ? nlohmann::json(natural_max) : nlohmann::json(nullptr)},
-        {"median_cpu_us", number_or_null(quantile(cpu, 0.5))},
+        {"median_cpu_us", number_or_null(median_cpu)},
         {"median_thread_cpu_us", number_or_null(quantile(thread_cpu, 0.5))},
     };
     rows.push_back(row);
   }
   for (auto& row : rows) {
     row["pmd_time_ratio"] = number_or_null(ratio(pmd_time, row_number(row, "median_us")));
+    row["pmd_cpu_ratio"] = number_or_null(ratio(pmd_cpu, row_number(row, "median_cpu_us")));
     row["pmd_checks_ratio"] = number_or_null(ratio(pmd_checks, row_number(row, "median_checks")));
   }
   return rows;
@@ -111,7 +114,7 @@ void print_table(std::ostream& out, const nlohmann::json& rows, bool header) {
     out << std::left << std::setw(18) << "scenario" << std::setw(16) << "planner" << std::right << std::setw(5) << "runs"
         << std::setw(8) << "success" << std::setw(11) << "median ms" << std::setw(10) << "p95 ms" << std::setw(9)
         << "cpu ms" << std::setw(9) << "checks" << std::setw(8) << "nodes" << std::setw(8) << "length" << std::setw(9)
-        << "nat mean" << std::setw(8) << "nat max" << std::setw(12) << "pmd/x time" << std::setw(14) << "pmd/x checks"
+        << "nat mean" << std::setw(8) << "nat max" << std::setw(12) << "pmd/x time" << std::setw(11) << "pmd/x cpu" << std::setw(14) << "pmd/x checks"
         << "\n";
   }
   for (const auto& row : rows) {
@@ -127,6 +130,7 @@ void print_table(std::ostream& out, const nlohmann::json& rows, bool header) {
     num(row_number(row, "naturalness_mean"), 9, 3);
     num(row_number(row, "naturalness_max"), 8, 3);
     num(row_number(row, "pmd_time_ratio"), 12, 3);
+    num(row_number(row, "pmd_cpu_ratio"), 11, 3);
     num(row_number(row, "pmd_checks_ratio"), 14, 3);
     out << "\n";
   }

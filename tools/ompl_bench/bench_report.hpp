@@ -33,8 +33,8 @@ double quantile(std::vector<double> v, double q);
 // runs, success_rate, median_us, p95_us, median_nodes, median_checks,
 // median_path_length, median_dimension, naturalness_mean, naturalness_max
 // (as `handplan bench --json`), and median_cpu_us, median_thread_cpu_us,
-// pmd_time_ratio / pmd_checks_ratio (handplan-PMD's median over this
-// planner's; null without a pmd row).
+// pmd_time_ratio / pmd_cpu_ratio / pmd_checks_ratio (handplan-PMD's median
+// wall time, CPU time, checks over this planner's; null without a pmd row).
 nlohmann::json summary_rows(const ScenarioRuns& scenario);
 
 // The table of summary rows, with the ratios.
