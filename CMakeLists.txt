@@ -3,9 +3,21 @@ project(handplan VERSION 0.1.0 LANGUAGES C CXX
         DESCRIPTION "Heap-free PMD-subspace motion planner for anthropomorphic hand-arm systems")
 
 # ---- options ---------------------------------------------------------------
-option(HANDPLAN_BUILD_TESTS "Build the doctest suites" ON)
-option(HANDPLAN_BUILD_TOOLS "Build the host tools (CLI, fitting tools, benchmarks)" ON)
-option(HANDPLAN_BUILD_BENCHMARKS "Build Google Benchmark micro-benchmarks" ON)
+# Cross builds (cmake/toolchains/, docs/CROSS.md) leave out what belongs to the
+# host: the Google Benchmark timings (and the OMPL comparison) stay off there.
+# A bare-metal build (cortex-m7.cmake sets HANDPLAN_BARE_METAL) has no OS:
+# only the core and the firmware image, no tests or tools.
+set(_hp_host_default ON)
+if(CMAKE_CROSSCOMPILING)
+  set(_hp_host_default OFF)
+endif()
+set(_hp_hosted_default ON)
+if(HANDPLAN_BARE_METAL)
+  set(_hp_hosted_default OFF)
+endif()
+option(HANDPLAN_BUILD_TESTS "Build the doctest suites" ${_hp_hosted_default})
+option(HANDPLAN_BUILD_TOOLS "Build the host tools (CLI, fitting tools, benchmarks)" ${_hp_hosted_default})
+option(HANDPLAN_BUILD_BENCHMARKS "Build Google Benchmark micro-benchmarks" ${_hp_host_default})
 option(HANDPLAN_WERROR "Treat warnings in project code as errors" OFF)
 option(HANDPLAN_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
 set(HANDPLAN_SHARED_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared" CACHE PATH
@@ -18,7 +30,11 @@ set(CMAKE_C_STANDARD 99)
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
-set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+# Position-independent code for the host's and Linux targets' libraries; a
+# bare-metal image is linked at fixed addresses (no GOT to place).
+if(NOT HANDPLAN_BARE_METAL)
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+endif()
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(HandplanCompileOptions)
@@ -36,6 +52,10 @@ add_subdirectory(planner)
 add_subdirectory(hal)
 add_subdirectory(sim)
 add_subdirectory(firmware_api)
+# The bare-metal image for the emulated Cortex-M7 board (docs/CROSS.md).
+if(HANDPLAN_BARE_METAL)
+  add_subdirectory(firmware_api/boards/mps2_an500)
+endif()
 
 # ---- host side ----------------------------------------------------------------
 if(HANDPLAN_BUILD_TOOLS)

@@ -403,7 +403,13 @@ Status MockRobot::init(const MockConfig& config, const RobotModel* robot, const 
     robot_ = *robot;
     robot_.scene_padding = 0.0;
     robot_.self_padding = 0.0;  // contact means real touching
-    scene_ = scene != nullptr ? *scene : Scene{};
+    // Assigned in place: the conditional's Scene temporary (~87 KB) overflowed
+    // a small target's stack.
+    if (scene != nullptr) {
+      scene_ = *scene;
+    } else {
+      scene_.count = 0;
+    }
     const Status st = world_.init(&robot_, &scene_);
     if (st != Status::Ok) return st;
     has_world_ = true;

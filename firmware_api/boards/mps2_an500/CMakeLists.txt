@@ -14,6 +14,13 @@ set(HANDPLAN_FIRMWARE_SCENARIO "${PROJECT_SOURCE_DIR}/config/scenarios/iros09-sc
     "Scenario compiled into the firmware image")
 set(HANDPLAN_FIRMWARE_NODES 1024 CACHE STRING "Roadmap node capacity of the firmware image")
 set(HANDPLAN_FIRMWARE_EDGES 8192 CACHE STRING "Roadmap edge capacity of the firmware image")
+set(HANDPLAN_FIRMWARE_WAYPOINTS 128 CACHE STRING "Path capacity (waypoints) of the firmware image")
+set(HANDPLAN_FIRMWARE_STEP_BUDGET 20 CACHE STRING "Collision checks per handplan_plan_step in the image")
+# The firmware API's static context is sized at build time (firmware.cpp).
+target_compile_definitions(firmware_api PRIVATE
+  HANDPLAN_FW_ROADMAP_NODES=${HANDPLAN_FIRMWARE_NODES}
+  HANDPLAN_FW_ROADMAP_EDGES=${HANDPLAN_FIRMWARE_EDGES}
+  HANDPLAN_FW_PATH_WAYPOINTS=${HANDPLAN_FIRMWARE_WAYPOINTS})
 set(HANDPLAN_EMBED_SCENARIO "" CACHE FILEPATH
     "A host build of handplan_embed_scenario (empty: build one with the host compiler)")
 set(HANDPLAN_HOST_TOOLS_JOBS 1 CACHE STRING "Parallel jobs of the nested host build of the generator")
@@ -73,13 +80,14 @@ handplan_check_no_heap_link("${_hp_wrap_options}")
 
 # ---- the image -------------------------------------------------------------------
 add_executable(handplan_mps2_an500
-  startup.cpp board.cpp semihosting.cpp decimal.cpp json_writer.cpp plan_json.cpp main.cpp
+  startup.cpp board.cpp semihosting.cpp decimal.cpp json_writer.cpp plan_json.cpp image_app.cpp main.cpp
   "${_hp_gen_dir}/embedded_scenario.cpp")
 set_target_properties(handplan_mps2_an500 PROPERTIES SUFFIX ".elf" LINK_DEPENDS "${_hp_ld}")
 target_include_directories(handplan_mps2_an500 PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}" "${_hp_gen_dir}")
 target_compile_definitions(handplan_mps2_an500 PRIVATE
-  HANDPLAN_IMAGE_NODES=${HANDPLAN_FIRMWARE_NODES} HANDPLAN_IMAGE_EDGES=${HANDPLAN_FIRMWARE_EDGES})
-target_link_libraries(handplan_mps2_an500 PRIVATE handplan::planner handplan::firmware_api)
+  HANDPLAN_IMAGE_PATH_WAYPOINTS=${HANDPLAN_FIRMWARE_WAYPOINTS}
+  HANDPLAN_IMAGE_STEP_BUDGET=${HANDPLAN_FIRMWARE_STEP_BUDGET})
+target_link_libraries(handplan_mps2_an500 PRIVATE handplan::firmware_api handplan::sim handplan::planner)
 handplan_strict_warnings(handplan_mps2_an500)
 target_link_options(handplan_mps2_an500 PRIVATE
   "-T${_hp_ld}" "-Wl,-Map=$<TARGET_FILE_DIR:handplan_mps2_an500>/handplan_mps2_an500.map"

@@ -1,5 +1,7 @@
 #include "plan_json.hpp"
 
+#include <cstddef>
+
 #include "handplan/planner/planning_space.hpp"
 
 namespace handplan::board {
@@ -39,8 +41,23 @@ void write_waypoint(JsonWriter& w, const double* arm, int arm_n, const double* h
 
 }  // namespace
 
-void write_plan_members(JsonWriter& w, const embedded::ScenarioInfo& s, const CollisionWorld& world,
-                        const PlanResult& r, const PlanJsonMeta& meta) noexcept {
+PlanSummary summary_of(const PlanResult& r, const CollisionWorld& world) noexcept {
+  PlanSummary s;
+  s.solved = r.solved;
+  s.status = r.status;
+  s.dimension = r.dimension;
+  s.nodes = r.nodes;
+  s.edges = r.edges;
+  s.collision_checks = r.collision_checks;
+  s.path_length = r.path_length;
+  s.k_max = r.k_max;
+  s.full = &r;
+  s.world = &world;
+  return s;
+}
+
+void write_plan_members(JsonWriter& w, const embedded::ScenarioInfo& s, const PlanSummary& p, const PathView& path,
+                        const PlanJsonMeta& meta) noexcept {
   w.key("scenario");
   w.value(s.name);
   w.key("planner");
@@ -50,47 +67,46 @@ void write_plan_members(JsonWriter& w, const embedded::ScenarioInfo& s, const Co
   w.key("seed");
   w.value(meta.seed);
   w.key("solved");
-  w.value(r.solved);
+  w.value(p.solved);
   w.key("status");
-  w.value(status_name(r.status));
+  w.value(status_name(p.status));
   w.key("dimension");
-  if (r.solved) {
-    w.value(r.dimension);
+  if (p.solved) {
+    w.value(p.dimension);
   } else {
     w.null();
   }
   w.key("nodes");
-  w.value(r.nodes);
+  w.value(p.nodes);
   w.key("edges");
-  w.value(r.edges);
+  w.value(p.edges);
   w.key("collision_checks");
-  w.value(static_cast<long long>(r.collision_checks));
+  w.value(static_cast<long long>(p.collision_checks));
   w.key("time_us");
   w.value(meta.time_us);
   w.key("path_length");
-  w.value(r.path_length);
+  w.value(p.path_length);
   w.key("k_max");
-  w.value(r.k_max);
-  w.key("box_grown");
-  w.value(r.box_grown);
-  w.key("smoothed");
-  w.value(r.smoothed);
+  w.value(p.k_max);
+  if (p.full != nullptr) {
+    w.key("box_grown");
+    w.value(p.full->box_grown);
+    w.key("smoothed");
+    w.value(p.full->smoothed);
+  }
 
   // Waypoints in the file's angle unit; the first and last repeat the
   // scenario's start and goal as written (as the CLI does).
-  const RobotModel& robot = world.robot();
-  const PlanningSpace space(&robot);
-  const int arm = robot.arm_dofs;
+  const int arm = s.arm_dofs;
   w.key("path");
   w.begin_array();
-  for (std::size_t i = 0; i < r.path.size(); ++i) {
+  for (int i = 0; i < path.waypoints; ++i) {
     if (i == 0) {
       write_waypoint(w, s.start_arm, arm, s.start_hand);
-    } else if (i + 1 == r.path.size()) {
+    } else if (i + 1 == path.waypoints) {
       write_waypoint(w, s.goal_arm, arm, s.goal_hand);
     } else {
-      DofVector q;
-      space.to_joints(r.path[i], q);
+      const double* q = path.q_rad + static_cast<std::ptrdiff_t>(i) * path.dof_count;
       double a[kMaxArmJoints];
       double h[kHandDofs];
       for (int d = 0; d < arm; ++d) a[d] = q[d] * s.from_rad;
@@ -100,7 +116,10 @@ void write_plan_members(JsonWriter& w, const embedded::ScenarioInfo& s, const Co
   }
   w.end_array();
   w.newline();
+  if (p.full == nullptr || p.world == nullptr) return;
 
+  const PlanResult& r = *p.full;
+  const CollisionWorld& world = *p.world;
   w.key("diagnostics");
   w.begin_object();
   w.key("per_dimension");

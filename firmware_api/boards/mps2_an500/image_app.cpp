@@ -1,0 +1,185 @@
+#include "image_app.hpp"
+
+#include <new>
+
+#include "embedded_scenario.hpp"
+#include "handplan/firmware_bindings.hpp"
+#include "handplan/sim/mock_robot.hpp"
+#include "plan_json.hpp"
+
+namespace handplan::board {
+namespace {
+
+// Constructed in place at run time, never destroyed: no static constructors
+// to order, nothing registered with atexit.
+template <class T>
+struct InPlace {
+  alignas(T) unsigned char bytes[sizeof(T)];
+  T& make() noexcept { return *new (bytes) T(); }
+};
+
+InPlace<handplan_robot> g_robot;
+InPlace<Scene> g_scene;
+InPlace<sim::MockRobot> g_mock;
+InPlace<PlanRequest> g_request;
+const PlanRequest* g_req = nullptr;  // the embedded query, once made
+handplan_hal g_hal;
+handplan_obstacle g_obstacles[kMaxObstacles];
+double g_path[kImagePathWaypoints * kMaxDofs];
+
+// The scene in the C API's terms (names, shapes, poses; the C API copies it).
+int to_obstacles(const Scene& scene) noexcept {
+  for (int i = 0; i < scene.count; ++i) {
+    const Obstacle& o = scene.obstacles[static_cast<std::size_t>(i)];
+    const Shape& s = o.shape;
+    handplan_obstacle& c = g_obstacles[i];
+    c = handplan_obstacle{};
+    c.name = o.name.c_str();
+    switch (s.type) {
+      case ShapeType::Sphere: c.type = HANDPLAN_SHAPE_SPHERE; break;
+      case ShapeType::Capsule: c.type = HANDPLAN_SHAPE_CAPSULE; break;
+      case ShapeType::Cylinder: c.type = HANDPLAN_SHAPE_CYLINDER; break;
+      case ShapeType::Box: c.type = HANDPLAN_SHAPE_BOX; break;
+      case ShapeType::Convex: c.type = HANDPLAN_SHAPE_CONVEX; break;
+    }
+    c.radius = s.radius;
+    c.half_length = s.half_length;
+    for (int k = 0; k < 3; ++k) c.half_extents[k] = s.half_extents[k];
+    if (s.type == ShapeType::Convex) {
+      // Vec3 is three packed doubles: the vertex array already is the C API's x, y, z list.
+      static_assert(sizeof(Vec3) == 3 * sizeof(double), "Vec3 is three packed doubles");
+      c.vertices = s.vertices[0].data();
+      c.vertex_count = s.vertex_count;
+    }
+    for (int r = 0; r < 3; ++r) {
+      c.position[r] = s.local.t[r];
+      for (int k = 0; k < 3; ++k) c.rotation[3 * r + k] = s.local.R(r, k);
+    }
+  }
+  return scene.count;
+}
+
+// The C API passes the seed, the check budget, the dimension cap and the edge
+// mode; everything else is the planner's default.
+bool params_match_api(const PlannerParams& p) noexcept {
+  PlannerParams d;
+  d.seed = p.seed;
+  d.max_checks = p.max_checks;
+  d.max_dimension = p.max_dimension;
+  d.mode = p.mode;
+  return p.delta == d.delta && p.n_per_dim == d.n_per_dim && p.rho == d.rho && p.max_trials == d.max_trials &&
+         p.max_nodes == d.max_nodes && p.k_neighbors == d.k_neighbors && p.edge_resolution == d.edge_resolution &&
+         p.ordering == d.ordering && p.smoothing == d.smoothing && p.smoothing_attempts == d.smoothing_attempts;
+}
+
+std::uint64_t now(TickSource ticks) noexcept { return ticks != nullptr ? ticks() : 0; }
+
+ImageRun fail(ImageRun run, const char* call, handplan_status st) noexcept {
+  run.failed_call = call;
+  run.status = st;
+  return run;
+}
+
+}  // namespace
+
+ImageRun plan_embedded(std::int64_t step_budget, TickSource ticks) noexcept {
+  ImageRun run;
+  const embedded::ScenarioInfo& info = embedded::kScenario;
+  handplan_robot& robot = g_robot.make();
+  Scene& scene = g_scene.make();
+  PlanRequest& req = g_request.make();
+  g_req = &req;
+  embedded::fill_robot(robot.model);
+  embedded::fill_scene(scene);
+  embedded::fill_request(req);
+  run.params_match = params_match_api(req.params);
+  if (info.max_velocity == nullptr) return fail(run, "limits (the robot has no limits file)", HANDPLAN_ERR_INVALID_ARGUMENT);
+
+  // The mock devices start at the query's start posture.
+  sim::MockConfig mc;
+  if (sim::default_mock_config(robot.model, &mc) != Status::Ok) {
+    return fail(run, "sim::default_mock_config", HANDPLAN_ERR_INVALID_ARGUMENT);
+  }
+  sim::MockRobot& mock = g_mock.make();
+  const Status mst = mock.init(mc, &robot.model, &scene, req.start.data(), robot.model.dof_count);
+  if (mst != Status::Ok) return fail(run, "sim::MockRobot::init", static_cast<handplan_status>(static_cast<int>(mst)));
+  g_hal.devices = mock.robot_hal();
+
+  handplan_config config;
+  handplan_default_config(&config);
+  config.robot = &robot;
+  config.hal = &g_hal;
+  config.arm_dofs = robot.model.arm_dofs;
+  config.hand_dofs = kHandDofs;
+  config.period = mc.period;
+  config.max_velocity = info.max_velocity;
+  config.max_acceleration = info.max_acceleration;
+  config.max_jerk = info.max_jerk;
+  config.limit_count = robot.model.dof_count;
+  handplan_status st = handplan_init(&config);
+  if (st != HANDPLAN_OK) return fail(run, "handplan_init", st);
+  st = handplan_set_scene(g_obstacles, to_obstacles(scene));
+  if (st != HANDPLAN_OK) return fail(run, "handplan_set_scene", st);
+
+  handplan_plan_request r;
+  handplan_default_plan_request(&r);
+  r.start = req.start.data();
+  r.goal = req.goal.data();
+  r.dof_count = robot.model.dof_count;
+  r.seed = req.params.seed;
+  r.max_checks = req.params.max_checks;
+  r.max_dimension = req.params.max_dimension;
+  r.edge_mode = req.params.mode == EdgeMode::Paper ? HANDPLAN_EDGES_PAPER : HANDPLAN_EDGES_LAZY;
+
+  std::uint64_t t0 = now(ticks);
+  st = handplan_plan_begin(&r);
+  std::uint64_t t1 = now(ticks);
+  run.plan_ticks += t1 - t0;
+  run.max_step_ticks = t1 - t0;
+  if (st != HANDPLAN_OK) return fail(run, "handplan_plan_begin", st);
+  do {
+    t0 = now(ticks);
+    st = handplan_plan_step(step_budget);
+    t1 = now(ticks);
+    run.plan_ticks += t1 - t0;
+    if (t1 - t0 > run.max_step_ticks) run.max_step_ticks = t1 - t0;
+    ++run.steps;
+  } while (st == HANDPLAN_IN_PROGRESS);
+  run.status = st;
+
+  handplan_get_plan_info(&run.info);
+  if (run.info.solved != 0) {
+    const handplan_status pst = handplan_get_path(g_path, kImagePathWaypoints, &run.waypoint_count);
+    if (pst != HANDPLAN_OK) return fail(run, "handplan_get_path", pst);
+  }
+  return run;
+}
+
+const double* image_path() noexcept { return g_path; }
+
+void write_image_result(JsonWriter& w, const ImageRun& run, double time_us) noexcept {
+  PlanSummary s;
+  s.solved = run.info.solved != 0;
+  s.status = static_cast<Status>(run.info.status);
+  s.dimension = run.info.dimension;
+  s.nodes = run.info.nodes;
+  s.edges = run.info.edges;
+  s.collision_checks = run.info.collision_checks;
+  s.path_length = run.info.path_length;
+  s.k_max = run.info.k_max;
+  PathView path;
+  path.q_rad = g_path;
+  path.waypoints = s.solved ? run.waypoint_count : 0;
+  path.dof_count = run.info.dof_count;
+  PlanJsonMeta meta;
+  if (g_req != nullptr) {
+    meta.mode = g_req->params.mode == EdgeMode::Paper ? "paper" : "lazy";
+    meta.seed = g_req->params.seed;
+  }
+  meta.time_us = time_us;
+  write_plan_members(w, embedded::kScenario, s, path, meta);
+}
+
+void finish_embedded() noexcept { handplan_shutdown(); }
+
+}  // namespace handplan::board

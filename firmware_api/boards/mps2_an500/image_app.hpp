@@ -1,0 +1,52 @@
+// The image's work, in portable C++ (the host tests run it too): the embedded
+// scenario planned through the C firmware API (handplan_firmware.h) on the
+// software-in-the-loop mock devices (sim/) standing in for the arm and the
+// hand, in bounded plan steps; then its result printed like
+// `handplan plan --json`. Everything lives in static storage; nothing
+// allocates.
+#pragma once
+
+#include <cstdint>
+
+#include "handplan/handplan_firmware.h"
+#include "json_writer.hpp"
+
+namespace handplan::board {
+
+// The longest path the image copies out (the board's CMakeLists sets it, and
+// firmware.cpp's HANDPLAN_FW_PATH_WAYPOINTS, from HANDPLAN_FIRMWARE_WAYPOINTS).
+#ifndef HANDPLAN_IMAGE_PATH_WAYPOINTS
+#define HANDPLAN_IMAGE_PATH_WAYPOINTS 128
+#endif
+inline constexpr int kImagePathWaypoints = HANDPLAN_IMAGE_PATH_WAYPOINTS;
+
+using TickSource = std::uint64_t (*)();
+
+struct ImageRun {
+  handplan_status status = HANDPLAN_ERR_INVALID_ARGUMENT;  // the plan's end, or the first failed call's status
+  const char* failed_call = nullptr;                       // that call's name; null: none failed
+  bool params_match = true;     // the scenario's planner block holds only what the C API can pass
+  handplan_plan_info info{};
+  int waypoint_count = 0;
+  // Timing in `ticks` units (0 without a tick source).
+  std::uint64_t plan_ticks = 0;      // plan_begin and every plan_step
+  std::uint64_t max_step_ticks = 0;  // the longest single call
+  int steps = 0;                     // plan_step calls
+};
+
+// Builds the robot and the mock devices, handplan_init, handplan_set_scene,
+// then handplan_plan_begin and handplan_plan_step(step_budget) until the query
+// ends, timing each call with `ticks` (may be null).
+ImageRun plan_embedded(std::int64_t step_budget, TickSource ticks) noexcept;
+
+// The result object's members, like `handplan plan --json` (what the C API
+// reports: no box_grown, smoothed or diagnostics).
+void write_image_result(JsonWriter& w, const ImageRun& run, double time_us) noexcept;
+
+// The solved path's waypoints (rad), valid after plan_embedded.
+const double* image_path() noexcept;
+
+// handplan_shutdown (the context is a singleton).
+void finish_embedded() noexcept;
+
+}  // namespace handplan::board

@@ -1,0 +1,188 @@
+#!/usr/bin/env bash
+# The cross builds and their runs (docs/CROSS.md):
+#   install   Debian's packages the cross builds need, only when missing: the
+#             arm64/armhf foreign architectures, the cross compilers, multiarch
+#             libccd-dev and libc6-dev, qemu-user, qemu-system-arm, the
+#             arm-none-eabi toolchain with newlib, dpkg-dev; deb-src entries
+#             when the image has none (for libccd's source package)
+#   aarch64   configure with cmake/toolchains/aarch64-linux-gnu.cmake, build the
+#             doctest suites, run them all under qemu-aarch64 (ctest)
+#   armhf     the same with arm-linux-gnueabihf.cmake under qemu-arm
+#   firmware  libccd for the Cortex-M7 from Debian's source package (double
+#             precision, tools/cross/build_libccd_cm7.sh), the mps2-an500 image
+#             (cortex-m7.cmake; its configure runs the no-heap link check), a
+#             run on qemu-system-arm -machine mps2-an500 -icount shift=0, the
+#             host's `handplan validate` on the path it printed, and a value-by-
+#             value comparison with the host's `handplan plan --json`
+#
+#   tools/cross/run_cross.sh                  all of them, in that order
+#   tools/cross/run_cross.sh install firmware only those steps
+# Environment:
+#   HANDPLAN_CROSS_JOBS         build and ctest jobs (default: nproc)
+#   HANDPLAN_CROSS_SWEEP_COUNT  HANDPLAN_SWEEP_COUNT for the emulated suites (default 50)
+#   HANDPLAN_HOST_BUILD         the host build holding the handplan CLI and tools/cross
+#                               (default: build; configured and built as needed, only
+#                               the three targets used here)
+#   HANDPLAN_CROSS_ALL_TARGETS  1: build every target of the cross builds, not only
+#                               the test suites
+set -euo pipefail
+root=$(cd "$(dirname "$0")/../.." && pwd)
+cd "$root"
+jobs=${HANDPLAN_CROSS_JOBS:-$(nproc)}
+sweep=${HANDPLAN_CROSS_SWEEP_COUNT:-50}
+host_build=${HANDPLAN_HOST_BUILD:-build}
+case "$host_build" in /*) ;; *) host_build=$root/$host_build ;; esac
+
+sudo_cmd=()
+if [ "$(id -u)" -ne 0 ]; then sudo_cmd=(sudo); fi
+
+stamp() { echo "== cross: $* ($(date +%H:%M:%S), ${SECONDS}s since start)"; }
+
+# ---- install -----------------------------------------------------------------
+packages=(
+  g++-aarch64-linux-gnu g++-arm-linux-gnueabihf
+  libc6-dev:arm64 libc6-dev:armhf libccd-dev:arm64 libccd-dev:armhf
+  qemu-user qemu-system-arm
+  gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib
+  dpkg-dev
+)
+
+have_deb_src() {
+  grep -rqsE '^Types:.*deb-src' /etc/apt/sources.list.d/ 2>/dev/null ||
+    grep -qsE '^deb-src ' /etc/apt/sources.list /etc/apt/sources.list.d/*.list 2>/dev/null
+}
+
+# deb-src twins of the image's own Debian entries: the deb822 file that stock
+# Debian images carry, else the one-line sources.list.
+add_deb_src() {
+  local deb822=/etc/apt/sources.list.d/debian.sources
+  if [ -f "$deb822" ]; then
+    sed -e 's/^Types:[[:space:]]*deb[[:space:]]*$/Types: deb-src/' "$deb822" |
+      "${sudo_cmd[@]}" tee /etc/apt/sources.list.d/handplan-deb-src.sources >/dev/null
+  elif [ -f /etc/apt/sources.list ]; then
+    sed -n -e 's/^deb /deb-src /p' /etc/apt/sources.list |
+      "${sudo_cmd[@]}" tee /etc/apt/sources.list.d/handplan-deb-src.list >/dev/null
+  else
+    echo "cross: no Debian apt sources found to derive deb-src entries from" >&2
+    return 1
+  fi
+  echo "cross: added deb-src entries for the image's Debian sources"
+}
+
+step_install() {
+  stamp "install"
+  tools/setup.sh
+  local need_update=0 arch
+  for arch in arm64 armhf; do
+    if ! dpkg --print-foreign-architectures | grep -qx "$arch"; then
+      "${sudo_cmd[@]}" dpkg --add-architecture "$arch"
+      need_update=1
+    fi
+  done
+  if ! have_deb_src; then
+    add_deb_src
+    need_update=1
+  fi
+  local missing=() p
+  for p in "${packages[@]}"; do
+    if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then missing+=("$p"); fi
+  done
+  export DEBIAN_FRONTEND=noninteractive
+  if [ "$need_update" = 1 ] || [ ${#missing[@]} -gt 0 ]; then
+    "${sudo_cmd[@]}" apt-get update -qq
+  fi
+  if [ ${#missing[@]} -gt 0 ]; then
+    echo "cross: installing ${missing[*]}"
+    "${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"
+  else
+    echo "cross: all ${#packages[@]} packages present"
+  fi
+}
+
+# ---- Linux targets under qemu-user ---------------------------------------------
+# The doctest suites (tests/<area>/ -> handplan_tests_<area>) and what they
+# depend on; not the developer tools nobody runs under emulation.
+suite_targets() {
+  local d area
+  for d in tests/*/; do
+    area=$(basename "$d")
+    if compgen -G "$d*.cpp" >/dev/null && [ "$area" != support ] && [ "$area" != install ]; then
+      echo "handplan_tests_$area"
+    fi
+  done
+}
+
+step_linux() {
+  local name=$1 triple=$2 dir=build-cross-$1
+  stamp "$name: configure + build ($triple)"
+  cmake -S . -B "$dir" -G Ninja -DHANDPLAN_WERROR=ON -DCMAKE_BUILD_TYPE=Release \
+    -DCMAKE_TOOLCHAIN_FILE="$root/cmake/toolchains/$triple.cmake" >/dev/null
+  if [ "${HANDPLAN_CROSS_ALL_TARGETS:-0}" = 1 ]; then
+    cmake --build "$dir" -j "$jobs"
+  else
+    mapfile -t targets < <(suite_targets)
+    cmake --build "$dir" -j "$jobs" --target "${targets[@]}"
+  fi
+  stamp "$name: ctest under qemu (HANDPLAN_SWEEP_COUNT=$sweep)"
+  HANDPLAN_SWEEP_COUNT=$sweep ctest --test-dir "$dir" --output-on-failure -j "$jobs"
+}
+
+# ---- the Cortex-M7 image on mps2-an500 -----------------------------------------
+host_tools() {
+  if [ ! -f "$host_build/CMakeCache.txt" ]; then
+    cmake -S . -B "$host_build" -G Ninja -DHANDPLAN_WERROR=ON -DCMAKE_BUILD_TYPE=Release >/dev/null
+  fi
+  cmake --build "$host_build" -j "$jobs" --target handplan handplan_embed_scenario handplan_result_diff
+}
+
+step_firmware() {
+  local dir=build-cm7 out=build-cm7/run
+  local scenario=config/scenarios/iros09-scenario1.json
+  local elf=$dir/firmware_api/boards/mps2_an500/handplan_mps2_an500.elf
+  stamp "firmware: libccd for the Cortex-M7 (Debian source package, double precision)"
+  bash tools/cross/build_libccd_cm7.sh
+  stamp "firmware: host tools ($host_build)"
+  host_tools
+  stamp "firmware: configure (no-heap link check) + build"
+  cmake -S . -B "$dir" -G Ninja -DHANDPLAN_WERROR=ON -DCMAKE_BUILD_TYPE=Release \
+    -DCMAKE_TOOLCHAIN_FILE="$root/cmake/toolchains/cortex-m7.cmake" \
+    -DHANDPLAN_EMBED_SCENARIO="$host_build/tools/cross/handplan_embed_scenario" | grep -E 'no-heap' || true
+  cmake --build "$dir" -j "$jobs"
+  arm-none-eabi-size -A "$elf" | grep -E '^\.(text|data|bss|stack|vectors|init_array) '
+  mkdir -p "$out"
+
+  stamp "firmware: run on qemu-system-arm -machine mps2-an500 -icount shift=0"
+  # The semihosting console goes to its own file (QEMU's own messages stay on stderr).
+  local rc=0
+  rm -f "$out/console.txt"
+  timeout 900 qemu-system-arm -machine mps2-an500 -cpu cortex-m7 -display none -monitor none -serial null \
+    -chardev file,id=semihost,path="$out/console.txt" -semihosting-config enable=on,target=native,chardev=semihost \
+    -icount shift=0 -kernel "$elf" || rc=$?
+  grep '^handplan-firmware:' "$out/console.txt" || true
+  sed -n '/^----- BEGIN handplan-result -----$/,/^----- END handplan-result -----$/p' "$out/console.txt" |
+    sed '1d;$d' >"$out/firmware-result.json"
+  if [ "$rc" -ne 0 ]; then
+    echo "cross: the firmware exited with $rc (0 = solved); its console:" >&2
+    cat "$out/console.txt" >&2
+    return 1
+  fi
+
+  stamp "firmware: host checks of the printed path"
+  "$host_build/tools/handplan" validate "$scenario" "$out/firmware-result.json"
+  "$host_build/tools/handplan" plan "$scenario" --json >"$out/host-result.json"
+  echo "cross: firmware vs host (handplan plan --json, same seed):"
+  "$host_build/tools/cross/handplan_result_diff" "$out/host-result.json" "$out/firmware-result.json" || true
+}
+
+steps=("$@")
+if [ ${#steps[@]} -eq 0 ]; then steps=(install aarch64 armhf firmware); fi
+for s in "${steps[@]}"; do
+  case "$s" in
+    install) step_install ;;
+    aarch64) step_linux aarch64 aarch64-linux-gnu ;;
+    armhf) step_linux armhf arm-linux-gnueabihf ;;
+    firmware) step_firmware ;;
+    *) echo "run_cross.sh: unknown step '$s' (install, aarch64, armhf, firmware)" >&2; exit 2 ;;
+  esac
+done
+stamp "done"
