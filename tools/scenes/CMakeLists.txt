@@ -1,0 +1,12 @@
+# Harder scenes (docs/SCENARIOS.md): the clutter generator as a library
+# (used by make_clutter, the scaling study and the tests) and its tools.
+add_library(handplan_scenes STATIC clutter.cpp scene_checks.cpp)
+target_include_directories(handplan_scenes PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(handplan_scenes PUBLIC handplan_io)
+handplan_strict_warnings(handplan_scenes)
+
+foreach(_name make_clutter scene_check retarget_scene find_slot robot_self_survey)
+  add_executable(${_name} ${_name}.cpp)
+  target_link_libraries(${_name} PRIVATE handplan_scenes CLI11::CLI11)
+  handplan_strict_warnings(${_name})
+endforeach()
