@@ -134,7 +134,7 @@ constexpr double kGoalTolerance = 2e-3;  // rad per joint, true positions, at re
 }  // namespace
 
 TEST_CASE("firmware: plan -> execute reaches the goal on both scenarios, no contact (seeded sweep)") {
-  const int runs = handplan::test::sweep_count(6);
+  const int runs = handplan::test::sweep_count(10);
   const std::uint64_t seed0 = handplan::test::sweep_seed(1);
   double worst_following = 0.0, worst_lag = 0.0, worst_goal = 0.0;
   for (const char* name : {"iros09-scenario1", "iros09-scenario2"}) {
