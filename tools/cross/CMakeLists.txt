@@ -2,6 +2,7 @@
 #  handplan_embed_scenario  build-time generator: scenario + robot JSON -> C++
 #                           that fills the core's structs (for firmware images)
 #  handplan_result_diff     compares a firmware's printed result with the host's
+#  handplan_libm_diff       compares the libm probe image's results with the host's libm
 #  handplan_firmware_host   the firmware image's scenario and printing code built
 #                           for this machine, so that the tools suite checks them
 #                           against the JSON loaders and the CLI's result writer
@@ -14,6 +15,11 @@ target_link_libraries(handplan_result_diff PRIVATE nlohmann_json::nlohmann_json 
 handplan_strict_warnings(handplan_result_diff)
 
 set(_hp_board "${PROJECT_SOURCE_DIR}/firmware_api/boards/mps2_an500")
+
+# The libm probe image's output against this machine's libm.
+add_executable(handplan_libm_diff libm_diff.cpp)
+target_include_directories(handplan_libm_diff PRIVATE "${_hp_board}")
+handplan_strict_warnings(handplan_libm_diff)
 set(_hp_gen_dir "${CMAKE_CURRENT_BINARY_DIR}/embedded")
 set(_hp_scenario "${PROJECT_SOURCE_DIR}/config/scenarios/iros09-scenario1.json")
 file(GLOB _hp_robot_files CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/config/robots/*.json")

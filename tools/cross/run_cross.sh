@@ -12,11 +12,14 @@
 #             precision, tools/cross/build_libccd_cm7.sh), the mps2-an500 image
 #             (cortex-m7.cmake; its configure runs the no-heap link check), a
 #             run on qemu-system-arm -machine mps2-an500 -icount shift=0, the
-#             host's `handplan validate` on the path it printed, and a value-by-
-#             value comparison with the host's `handplan plan --json`
+#             host's `handplan validate` on the path it printed, a value-by-value
+#             comparison with the host's `handplan plan --json`, and the libm
+#             probe image (newlib's sin/cos/pow against the host's libm)
 #
 #   tools/cross/run_cross.sh                  all of them, in that order
 #   tools/cross/run_cross.sh install firmware only those steps
+# The Linux steps also compare the target's own `handplan plan` of scenario 1
+# with the host's (reported, not a failure).
 # Environment:
 #   HANDPLAN_CROSS_JOBS         build and ctest jobs (default: nproc)
 #   HANDPLAN_CROSS_SWEEP_COUNT  HANDPLAN_SWEEP_COUNT for the emulated suites (default 50)
@@ -113,7 +116,7 @@ suite_targets() {
 }
 
 step_linux() {
-  local name=$1 triple=$2 dir=build-cross-$1
+  local name=$1 triple=$2 qemu=$3 dir=build-cross-$1
   stamp "$name: configure + build ($triple)"
   cmake -S . -B "$dir" -G Ninja -DHANDPLAN_WERROR=ON -DCMAKE_BUILD_TYPE=Release \
     -DCMAKE_TOOLCHAIN_FILE="$root/cmake/toolchains/$triple.cmake" >/dev/null
@@ -125,6 +128,15 @@ step_linux() {
   fi
   stamp "$name: ctest under qemu (HANDPLAN_SWEEP_COUNT=$sweep)"
   HANDPLAN_SWEEP_COUNT=$sweep ctest --test-dir "$dir" --output-on-failure -j "$jobs"
+  # For the record: the target's own plan of scenario 1 against the host's
+  # (same seed); a difference is reported, not a failure.
+  if [ -x "$host_build/tools/handplan" ] && [ -x "$host_build/tools/cross/handplan_result_diff" ]; then
+    local scenario=config/scenarios/iros09-scenario1.json
+    "$qemu" -L "/usr/$triple" "$dir/tools/handplan" plan "$scenario" --json >"$dir/plan-result.json"
+    "$host_build/tools/handplan" plan "$scenario" --json >"$dir/host-result.json"
+    echo "cross: $name's handplan plan vs the host's (same seed):"
+    "$host_build/tools/cross/handplan_result_diff" "$dir/host-result.json" "$dir/plan-result.json" || true
+  fi
 }
 
 # ---- the Cortex-M7 image on mps2-an500 -----------------------------------------
@@ -132,7 +144,18 @@ host_tools() {
   if [ ! -f "$host_build/CMakeCache.txt" ]; then
     cmake -S . -B "$host_build" -G Ninja -DHANDPLAN_WERROR=ON -DCMAKE_BUILD_TYPE=Release >/dev/null
   fi
-  cmake --build "$host_build" -j "$jobs" --target handplan handplan_embed_scenario handplan_result_diff
+  cmake --build "$host_build" -j "$jobs" --target handplan handplan_embed_scenario handplan_result_diff \
+    handplan_libm_diff
+}
+
+# One run of an mps2-an500 image: the semihosting console goes to its own file
+# (QEMU's own messages stay on stderr); returns the image's exit status.
+run_image() {
+  local elf=$1 console=$2
+  rm -f "$console"
+  timeout 900 qemu-system-arm -machine mps2-an500 -cpu cortex-m7 -display none -monitor none -serial null \
+    -chardev file,id=semihost,path="$console" -semihosting-config enable=on,target=native,chardev=semihost \
+    -icount shift=0 -kernel "$elf"
 }
 
 step_firmware() {
@@ -152,12 +175,8 @@ step_firmware() {
   mkdir -p "$out"
 
   stamp "firmware: run on qemu-system-arm -machine mps2-an500 -icount shift=0"
-  # The semihosting console goes to its own file (QEMU's own messages stay on stderr).
   local rc=0
-  rm -f "$out/console.txt"
-  timeout 900 qemu-system-arm -machine mps2-an500 -cpu cortex-m7 -display none -monitor none -serial null \
-    -chardev file,id=semihost,path="$out/console.txt" -semihosting-config enable=on,target=native,chardev=semihost \
-    -icount shift=0 -kernel "$elf" || rc=$?
+  run_image "$elf" "$out/console.txt" || rc=$?
   grep '^handplan-firmware:' "$out/console.txt" || true
   sed -n '/^----- BEGIN handplan-result -----$/,/^----- END handplan-result -----$/p' "$out/console.txt" |
     sed '1d;$d' >"$out/firmware-result.json"
@@ -172,6 +191,11 @@ step_firmware() {
   "$host_build/tools/handplan" plan "$scenario" --json >"$out/host-result.json"
   echo "cross: firmware vs host (handplan plan --json, same seed):"
   "$host_build/tools/cross/handplan_result_diff" "$out/host-result.json" "$out/firmware-result.json" || true
+
+  # Why they may differ: newlib's libm against the host's, on the functions the checks call.
+  stamp "firmware: libm probe (newlib on the M7 vs the host's libm)"
+  run_image "$dir/firmware_api/boards/mps2_an500/handplan_libm_probe.elf" "$out/libm-probe.txt"
+  "$host_build/tools/cross/handplan_libm_diff" "$out/libm-probe.txt" || true
 }
 
 steps=("$@")
@@ -179,8 +203,8 @@ if [ ${#steps[@]} -eq 0 ]; then steps=(install aarch64 armhf firmware); fi
 for s in "${steps[@]}"; do
   case "$s" in
     install) step_install ;;
-    aarch64) step_linux aarch64 aarch64-linux-gnu ;;
-    armhf) step_linux armhf arm-linux-gnueabihf ;;
+    aarch64) step_linux aarch64 aarch64-linux-gnu qemu-aarch64 ;;
+    armhf) step_linux armhf arm-linux-gnueabihf qemu-arm ;;
     firmware) step_firmware ;;
     *) echo "run_cross.sh: unknown step '$s' (install, aarch64, armhf, firmware)" >&2; exit 2 ;;
   esac

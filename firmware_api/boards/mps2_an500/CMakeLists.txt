@@ -78,21 +78,29 @@ set(_hp_ld "${CMAKE_CURRENT_SOURCE_DIR}/mps2_an500.ld")
 include(${CMAKE_CURRENT_SOURCE_DIR}/no_heap_check.cmake)
 handplan_check_no_heap_link("${_hp_wrap_options}")
 
-# ---- the image -------------------------------------------------------------------
-add_executable(handplan_mps2_an500
-  startup.cpp board.cpp semihosting.cpp decimal.cpp json_writer.cpp plan_json.cpp image_app.cpp main.cpp
-  "${_hp_gen_dir}/embedded_scenario.cpp")
-set_target_properties(handplan_mps2_an500 PROPERTIES SUFFIX ".elf" LINK_DEPENDS "${_hp_ld}")
-target_include_directories(handplan_mps2_an500 PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}" "${_hp_gen_dir}")
+# ---- the images ------------------------------------------------------------------
+find_program(HANDPLAN_ARM_SIZE arm-none-eabi-size REQUIRED)
+# handplan_board_image(<target> <sources...>): startup, linker script, the
+# no-heap link; prints its size after the link.
+function(handplan_board_image target)
+  add_executable(${target} startup.cpp board.cpp semihosting.cpp ${ARGN})
+  set_target_properties(${target} PROPERTIES SUFFIX ".elf" LINK_DEPENDS "${_hp_ld}")
+  target_include_directories(${target} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
+  handplan_strict_warnings(${target})
+  target_link_options(${target} PRIVATE
+    "-T${_hp_ld}" "-Wl,-Map=$<TARGET_FILE_DIR:${target}>/${target}.map" ${_hp_wrap_options})
+  add_custom_command(TARGET ${target} POST_BUILD COMMAND "${HANDPLAN_ARM_SIZE}" "$<TARGET_FILE:${target}>" VERBATIM)
+endfunction()
+
+# The planner image: scenario 1 through the C firmware API on the mock devices.
+handplan_board_image(handplan_mps2_an500
+  decimal.cpp json_writer.cpp plan_json.cpp image_app.cpp main.cpp "${_hp_gen_dir}/embedded_scenario.cpp")
+target_include_directories(handplan_mps2_an500 PRIVATE "${_hp_gen_dir}")
 target_compile_definitions(handplan_mps2_an500 PRIVATE
   HANDPLAN_IMAGE_PATH_WAYPOINTS=${HANDPLAN_FIRMWARE_WAYPOINTS}
   HANDPLAN_IMAGE_STEP_BUDGET=${HANDPLAN_FIRMWARE_STEP_BUDGET})
 target_link_libraries(handplan_mps2_an500 PRIVATE handplan::firmware_api handplan::sim handplan::planner)
-handplan_strict_warnings(handplan_mps2_an500)
-target_link_options(handplan_mps2_an500 PRIVATE
-  "-T${_hp_ld}" "-Wl,-Map=$<TARGET_FILE_DIR:handplan_mps2_an500>/handplan_mps2_an500.map"
-  ${_hp_wrap_options})
-find_program(HANDPLAN_ARM_SIZE arm-none-eabi-size REQUIRED)
-add_custom_command(TARGET handplan_mps2_an500 POST_BUILD
-  COMMAND "${HANDPLAN_ARM_SIZE}" "$<TARGET_FILE:handplan_mps2_an500>"
-  VERBATIM)
+
+# The libm probe: newlib's sin, cos and pow on a seeded input stream, for the
+# host to compare with its own (tools/cross/libm_diff.cpp).
+handplan_board_image(handplan_libm_probe libm_probe_main.cpp)
