@@ -19,6 +19,8 @@ struct CcdRun {
   double dir_length = 0.0;    // |d| of the current support pair
   double first_height = 0.0;  // h_A(d), waiting for h_B(-d)
   double best_gap = 0.0;      // max over d of -(h_A(d) + h_B(-d)), 0 until one is positive
+  Vec3 first_unit = Vec3::Zero();  // d / |d| of the current support pair
+  Vec3 best_unit = Vec3::Zero();   // the direction of best_gap (work frame = a's orientation)
 };
 
 // One shape in the work frame: the frame of shape A, moved to A's bounding
@@ -67,9 +69,13 @@ void support(const void* obj, const ccd_vec3_t* dir, ccd_vec3_t* out) {
   const double height = p.dot(unit);
   if (body.first) {
     run.first_height = height;
+    run.first_unit = unit;
   } else {
     const double gap = -(run.first_height + height);
-    if (gap > run.best_gap) run.best_gap = gap;
+    if (gap > run.best_gap) {
+      run.best_gap = gap;
+      run.best_unit = run.first_unit;
+    }
   }
 }
 
@@ -121,7 +127,7 @@ Vec3 core_support(const Shape& shape, const Vec3& d) noexcept {
 
 bool ccd_shapes_intersect(const PlacedShape& a, const BoundingSphere& ba, const PlacedShape& b,
                           const BoundingSphere& bb, const CcdSettings& settings,
-                          CollisionStats* stats) noexcept {
+                          CollisionStats* stats, Vec3* axis) noexcept {
   const double reach = ba.radius + bb.radius + a.margin + b.margin;
   if (!(reach > 0.0)) return true;  // two points that the bounding test found coincident
   const double scale = 1.0 / reach;
@@ -175,6 +181,8 @@ bool ccd_shapes_intersect(const PlacedShape& a, const BoundingSphere& ba, const 
     result = true;
   } else if (run.best_gap > kCertificateSlack) {
     result = false;
+    // h_A(u) + h_B(-u) < 0: B lies beyond A along u, so u points from a towards b.
+    if (axis != nullptr) *axis = run.best_unit;
   } else {
     if (stats != nullptr) ++stats->uncertified;
   }

@@ -16,9 +16,10 @@ double core_radius(const Shape& shape) noexcept;
 
 // The libccd test of a pair that passed the bounding-sphere test. `ba`, `bb`:
 // the shapes' bounding spheres in their own frames (their centres are interior
-// points: MPR's centres).
+// points: MPR's centres). On a certified "apart", *axis (if not null) is the
+// separating direction in a's frame (unit, from a towards b).
 bool ccd_shapes_intersect(const PlacedShape& a, const BoundingSphere& ba, const PlacedShape& b,
                           const BoundingSphere& bb, const CcdSettings& settings,
-                          CollisionStats* stats) noexcept;
+                          CollisionStats* stats, Vec3* axis = nullptr) noexcept;
 
 }  // namespace handplan::detail

@@ -145,11 +145,46 @@ double segment_segment_distance_sq(const Vec3& p0, const Vec3& p1, const Vec3& q
 }
 
 bool shapes_intersect(const PlacedShape& a, const PlacedShape& b, CollisionStats* stats) noexcept {
-  return shapes_intersect(a, b, CcdSettings{}, stats);
+  return shapes_intersect(a, b, CcdSettings{}, stats, nullptr);
+}
+
+bool shapes_intersect(const PlacedShape& a, const PlacedShape& b, const CcdSettings& settings,
+                      CollisionStats* stats) noexcept {
+  return shapes_intersect(a, b, settings, stats, nullptr);
+}
+
+bool pair_needs_ccd(ShapeType a, ShapeType b) noexcept {
+  const ShapeType lo = static_cast<int>(a) <= static_cast<int>(b) ? a : b;
+  const ShapeType hi = static_cast<int>(a) <= static_cast<int>(b) ? b : a;
+  if (lo == ShapeType::Sphere) return hi == ShapeType::Convex;
+  return !(lo == ShapeType::Capsule && hi == ShapeType::Capsule);
+}
+
+namespace {
+// Support height of the inflated shape along the unit world direction u.
+double support_height(const PlacedShape& s, const Vec3& u) noexcept {
+  const Vec3 local = s.pose.R.transpose() * u;
+  const Vec3 p = s.pose.apply(detail::core_support(*s.shape, local));
+  return p.dot(u) + detail::core_radius(*s.shape) + s.margin;
+}
+}  // namespace
+
+bool separated_along(const PlacedShape& a, const PlacedShape& b, const Vec3& u, double band) noexcept {
+  if (a.shape == nullptr || b.shape == nullptr) return false;
+  if ((a.shape->type == ShapeType::Convex && vertex_count(*a.shape) <= 0) ||
+      (b.shape->type == ShapeType::Convex && vertex_count(*b.shape) <= 0)) {
+    return false;
+  }
+  const double n = u.norm();
+  if (!(n > 0.0) || !std::isfinite(n)) return false;
+  const Vec3 unit = u / n;
+  const double gap = -(support_height(a, unit) + support_height(b, -unit));
+  const double reach = bounding_sphere(*a.shape).radius + bounding_sphere(*b.shape).radius + a.margin + b.margin;
+  return gap > band * reach;
 }
 
 bool shapes_intersect(const PlacedShape& a_in, const PlacedShape& b_in, const CcdSettings& settings,
-                      CollisionStats* stats) noexcept {
+                      CollisionStats* stats, Vec3* axis) noexcept {
   if (stats != nullptr) ++stats->tests;
   if (a_in.shape == nullptr || b_in.shape == nullptr) return false;
   // An empty hull is the empty set.
@@ -191,7 +226,14 @@ bool shapes_intersect(const PlacedShape& a_in, const PlacedShape& b_in, const Cc
     if (stats != nullptr) ++stats->closed_form;
     return hit;
   }
-  return detail::ccd_shapes_intersect(a, ba, b, bb, settings, stats);
+  Vec3 found = Vec3::Zero();
+  const bool ccd_hit = detail::ccd_shapes_intersect(a, ba, b, bb, settings, stats, axis != nullptr ? &found : nullptr);
+  if (!ccd_hit && axis != nullptr) {
+    // found: in a's frame, from a towards b; the caller's order may be swapped.
+    const Vec3 world = a.pose.R * found;
+    *axis = swap ? Vec3(-world) : world;
+  }
+  return ccd_hit;
 }
 
 }  // namespace handplan

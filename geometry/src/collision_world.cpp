@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "pair_reach.hpp"
+
 namespace handplan {
 namespace {
 
@@ -12,6 +14,64 @@ double point_segment_distance_sq(const Vec3& x, const Vec3& p0, const Vec3& p1) 
   double t = len_sq > 0.0 ? (x - p0).dot(d) / len_sq : 0.0;
   t = t < 0.0 ? 0.0 : (t > 1.0 ? 1.0 : t);
   return (p0 + t * d - x).squaredNorm();
+}
+
+// FNV-1a over everything the pair lists and their proof depend on.
+struct Fnv {
+  std::uint64_t h = 1469598103934665603ULL;
+  void bytes(const void* p, std::size_t n) noexcept {
+    const auto* c = static_cast<const unsigned char*>(p);
+    for (std::size_t i = 0; i < n; ++i) h = (h ^ c[i]) * 1099511628211ULL;
+  }
+  void num(double x) noexcept { bytes(&x, sizeof x); }
+  void num(int x) noexcept { bytes(&x, sizeof x); }
+  void vec(const Vec3& v) noexcept {
+    num(v.x());
+    num(v.y());
+    num(v.z());
+  }
+  void pose(const Pose& p) noexcept {
+    for (int i = 0; i < 9; ++i) num(p.R.data()[i]);
+    vec(p.t);
+  }
+};
+
+std::uint64_t proof_fingerprint(const RobotModel& r) noexcept {
+  Fnv f;
+  f.num(r.frame_count);
+  f.num(r.dof_count);
+  f.num(r.arm_dofs);
+  f.num(r.shape_count);
+  f.num(r.allowed_count);
+  f.num(r.self_padding);
+  for (int i = 0; i < r.frame_count; ++i) {
+    const FrameModel& m = r.frames[static_cast<std::size_t>(i)];
+    f.num(m.parent);
+    f.pose(m.pre);
+    f.num(m.alpha);
+    f.num(m.a);
+    f.num(m.theta);
+    f.num(m.d);
+    f.num(m.dof);
+    f.num(m.sign);
+    f.num(m.ratio);
+  }
+  for (int i = 0; i < r.dof_count; ++i) {
+    f.num(r.dofs[static_cast<std::size_t>(i)].lower);
+    f.num(r.dofs[static_cast<std::size_t>(i)].upper);
+  }
+  for (int i = 0; i < r.shape_count; ++i) {
+    const RobotShape& s = r.shapes[static_cast<std::size_t>(i)];
+    f.num(s.frame);
+    f.vec(s.bound_p0);
+    f.vec(s.bound_p1);
+    f.num(s.bound_radius);
+  }
+  for (int i = 0; i < r.allowed_count; ++i) {
+    f.num(r.allowed[static_cast<std::size_t>(i)].a);
+    f.num(r.allowed[static_cast<std::size_t>(i)].b);
+  }
+  return f.h;
 }
 
 }  // namespace
@@ -77,12 +137,51 @@ Status CollisionWorld::init(const RobotModel* robot, const Scene* scene) noexcep
       }
     }
   }
+  // Drop the pairs whose bound capsules are proven apart over the joint
+  // ranges: pair_free answers them "free" by the capsule test anyway. The
+  // proof takes milliseconds; a re-init with the same robot data reuses it.
+  for (int d = 0; d < robot->dof_count; ++d) {
+    range_lo_[static_cast<std::size_t>(d)] = robot->dofs[static_cast<std::size_t>(d)].lower - detail::kCullRangeSlack;
+    range_hi_[static_cast<std::size_t>(d)] = robot->dofs[static_cast<std::size_t>(d)].upper + detail::kCullRangeSlack;
+  }
+  for (int i = 0; i < robot->frame_count; ++i) {
+    const FrameModel& f = robot->frames[static_cast<std::size_t>(i)];
+    FrameTrig& t = trig_[static_cast<std::size_t>(i)];
+    t.ca = std::cos(f.alpha);
+    t.sa = std::sin(f.alpha);
+    t.pre_identity = f.pre.R == Mat3::Identity() && f.pre.t == Vec3::Zero();
+    t.fixed = f.dof < 0;
+    if (t.fixed) t.local = frame_local_pose(f, 0.0);
+  }
+  const std::uint64_t fingerprint = proof_fingerprint(*robot);
+  if (proof_valid_ && fingerprint == proof_fingerprint_) return set_scene(scene);
+  proof_valid_ = false;
+  constexpr int kProofBoxes = 256;
+  hand_live_count_ = 0;
+  for (int i = 0; i < hand_pair_count_; ++i) {
+    const ShapePair& p = hand_pairs_[static_cast<std::size_t>(i)];
+    if (detail::capsules_may_meet(*robot, p.a, p.b, robot->self_padding, kProofBoxes)) {
+      hand_live_[static_cast<std::size_t>(hand_live_count_++)] = p;
+    }
+  }
+  arm_live_count_ = 0;
+  for (int i = 0; i < arm_pair_count_; ++i) {
+    const ShapePair& p = arm_pairs_[static_cast<std::size_t>(i)];
+    if (detail::capsules_may_meet(*robot, p.a, p.b, robot->self_padding, kProofBoxes)) {
+      arm_live_[static_cast<std::size_t>(arm_live_count_++)] = p;
+    }
+  }
+  hand_hints_.fill(AxisHint{});
+  arm_hints_.fill(AxisHint{});
+  proof_fingerprint_ = fingerprint;
+  proof_valid_ = true;
   return set_scene(scene);
 }
 
 Status CollisionWorld::set_scene(const Scene* scene) noexcept {
   if (scene == nullptr || scene->count < 0 || scene->count > kMaxObstacles) return Status::InvalidArgument;
   scene_ = scene;
+  scene_hints_.fill(AxisHint{});
   for (int i = 0; i < scene->count; ++i) {
     const Shape& s = scene->obstacles[static_cast<std::size_t>(i)].shape;
     BoundingSphere b = bounding_sphere(s);
@@ -108,6 +207,11 @@ Status CollisionWorld::set_scene(const Scene* scene) noexcept {
     if (s.type != ShapeType::Convex) lo = -hi;
     obstacle_box_center_[static_cast<std::size_t>(i)] = 0.5 * (lo + hi);
     obstacle_box_half_[static_cast<std::size_t>(i)] = 0.5 * (hi - lo);
+    // ... and that box's box in the world (widened for rounding).
+    const Vec3 c = s.local.apply(0.5 * (lo + hi));
+    const Vec3 h = s.local.R.cwiseAbs() * (0.5 * (hi - lo)) + Vec3::Constant(1e-9 * (1.0 + b.radius));
+    world_lo_[static_cast<std::size_t>(i)] = c - h;
+    world_hi_[static_cast<std::size_t>(i)] = c + h;
   }
   return Status::Ok;
 }
@@ -120,15 +224,60 @@ void CollisionWorld::place_shapes(const FramePoses& poses) noexcept {
     shape_world_[i] = frame * rs.shape.local;
     bound_w0_[i] = frame.apply(rs.bound_p0);
     bound_w1_[i] = frame.apply(rs.bound_p1);
+    const Vec3 r = Vec3::Constant(rs.bound_radius);
+    box_lo_[i] = bound_w0_[i].cwiseMin(bound_w1_[i]) - r;
+    box_hi_[i] = bound_w0_[i].cwiseMax(bound_w1_[i]) + r;
   }
 }
 
-bool CollisionWorld::pair_free(int a, int b) noexcept {
+namespace {
+// Are two axis-aligned boxes farther apart than `gap` along some axis?
+bool boxes_apart(const Vec3& lo_a, const Vec3& hi_a, const Vec3& lo_b, const Vec3& hi_b, double gap) noexcept {
+  return lo_b.x() - hi_a.x() > gap || lo_a.x() - hi_b.x() > gap || lo_b.y() - hi_a.y() > gap ||
+         lo_a.y() - hi_b.y() > gap || lo_b.z() - hi_a.z() > gap || lo_a.z() - hi_b.z() > gap;
+}
+}  // namespace
+
+bool CollisionWorld::narrow_intersect(const PlacedShape& a, const Vec3& centre_a, const PlacedShape& b,
+                                      const Vec3& centre_b, AxisHint* hint) noexcept {
+  if (hint == nullptr || !fast_paths || !pair_needs_ccd(a.shape->type, b.shape->type)) {
+    return shapes_intersect(a, b, &stats);
+  }
+  // A separating axis proves "apart" at the cost of two support points; the
+  // narrow phase agrees beyond its 1e-7 band (separated_along's band is 1e-6).
+  const Vec3 last(static_cast<double>(hint->x), static_cast<double>(hint->y), static_cast<double>(hint->z));
+  if (separated_along(a, b, last)) {
+    ++stats.axis_rejects;
+    return false;
+  }
+  const Vec3 centres = centre_b - centre_a;
+  Vec3 axis = centres;
+  bool hit = false;
+  if (separated_along(a, b, centres)) {
+    ++stats.axis_rejects;
+  } else {
+    axis = Vec3::Zero();
+    hit = shapes_intersect(a, b, CcdSettings{}, &stats, &axis);
+  }
+  if (!hit && axis.squaredNorm() > 0.0) {
+    const Vec3 u = axis.normalized();
+    *hint = AxisHint{static_cast<float>(u.x()), static_cast<float>(u.y()), static_cast<float>(u.z())};
+  }
+  return hit;
+}
+
+bool CollisionWorld::pair_free(int a, int b, AxisHint* hint) noexcept {
   const auto ia = static_cast<std::size_t>(a), ib = static_cast<std::size_t>(b);
   const RobotShape& sa = robot_->shapes[ia];
   const RobotShape& sb = robot_->shapes[ib];
   // Self pairs keep a small clearance (robot.self_padding) between the planner's samples.
   const double pad = robot_->self_padding;
+  // Fast path: the capsules' world boxes apart by more than the padding (and
+  // far more than rounding) means the capsule test below would reject too.
+  if (fast_paths && boxes_apart(box_lo_[ia], box_hi_[ia], box_lo_[ib], box_hi_[ib], pad + 1e-9)) {
+    ++stats.bound_rejects;
+    return true;
+  }
   // Broad phase: the capsules' bounding spheres, then the capsules themselves.
   const double sphere_reach = capsule_reach_[ia] + capsule_reach_[ib] + pad;
   if ((0.5 * (bound_w0_[ia] + bound_w1_[ia]) - 0.5 * (bound_w0_[ib] + bound_w1_[ib])).squaredNorm() >
@@ -143,13 +292,14 @@ bool CollisionWorld::pair_free(int a, int b) noexcept {
   }
   const PlacedShape pa{&sa.shape, shape_world_[ia], pad};
   const PlacedShape pb{&sb.shape, shape_world_[ib], 0.0};
-  return !shapes_intersect(pa, pb, &stats);
+  return !narrow_intersect(pa, shape_world_[ia].apply(robot_bounds_[ia].center), pb,
+                           shape_world_[ib].apply(robot_bounds_[ib].center), hint);
 }
 
-bool CollisionWorld::hand_self_placed(Contact* contact) noexcept {
-  for (int i = 0; i < hand_pair_count_; ++i) {
-    const ShapePair& p = hand_pairs_[static_cast<std::size_t>(i)];
-    if (!pair_free(p.a, p.b)) {
+bool CollisionWorld::pairs_free(const ShapePair* pairs, int count, AxisHint* hints, Contact* contact) noexcept {
+  for (int i = 0; i < count; ++i) {
+    const ShapePair& p = pairs[i];
+    if (!pair_free(p.a, p.b, hints != nullptr ? hints + i : nullptr)) {
       if (contact != nullptr) *contact = Contact{ContactKind::Self, p.a, p.b};
       return false;
     }
@@ -157,15 +307,14 @@ bool CollisionWorld::hand_self_placed(Contact* contact) noexcept {
   return true;
 }
 
-bool CollisionWorld::arm_self_placed(Contact* contact) noexcept {
-  for (int i = 0; i < arm_pair_count_; ++i) {
-    const ShapePair& p = arm_pairs_[static_cast<std::size_t>(i)];
-    if (!pair_free(p.a, p.b)) {
-      if (contact != nullptr) *contact = Contact{ContactKind::Self, p.a, p.b};
-      return false;
-    }
-  }
-  return true;
+bool CollisionWorld::hand_self_placed(Contact* contact, bool in_ranges) noexcept {
+  return in_ranges && fast_paths ? pairs_free(hand_live_.data(), hand_live_count_, hand_hints_.data(), contact)
+                                 : pairs_free(hand_pairs_.data(), hand_pair_count_, nullptr, contact);
+}
+
+bool CollisionWorld::arm_self_placed(Contact* contact, bool in_ranges) noexcept {
+  return in_ranges && fast_paths ? pairs_free(arm_live_.data(), arm_live_count_, arm_hints_.data(), contact)
+                                 : pairs_free(arm_pairs_.data(), arm_pair_count_, nullptr, contact);
 }
 
 bool CollisionWorld::scene_placed(Contact* contact) noexcept {
@@ -174,7 +323,15 @@ bool CollisionWorld::scene_placed(Contact* contact) noexcept {
     const auto ia = static_cast<std::size_t>(a);
     const RobotShape& sa = robot_->shapes[ia];
     for (int o = 0; o < scene_->count; ++o) {
-      const BoundingSphere& ob = obstacle_bounds_[static_cast<std::size_t>(o)];
+      const auto io = static_cast<std::size_t>(o);
+      const BoundingSphere& ob = obstacle_bounds_[io];
+      // Fast path: world boxes apart by the padding plus a slack far above
+      // the narrow phase's band (1e-7 of the pair's reach).
+      if (fast_paths && boxes_apart(box_lo_[ia], box_hi_[ia], world_lo_[io], world_hi_[io],
+                                    pad + 1e-6 * (1.0 + capsule_reach_[ia] + ob.radius))) {
+        ++stats.bound_rejects;
+        continue;
+      }
       const double reach = sa.bound_radius + pad + ob.radius;
       if (point_segment_distance_sq(ob.center, bound_w0_[ia], bound_w1_[ia]) > reach * reach) {
         ++stats.bound_rejects;
@@ -194,7 +351,8 @@ bool CollisionWorld::scene_placed(Contact* contact) noexcept {
       }
       const PlacedShape pa{&sa.shape, shape_world_[ia], pad};
       const PlacedShape pb{&obstacle.shape, obstacle.shape.local, 0.0};
-      if (shapes_intersect(pa, pb, &stats)) {
+      if (narrow_intersect(pa, shape_world_[ia].apply(robot_bounds_[ia].center), pb, ob.center,
+                           &scene_hints_[ia * kMaxObstacles + static_cast<std::size_t>(o)])) {
         if (contact != nullptr) *contact = Contact{ContactKind::Scene, a, o};
         return false;
       }
@@ -203,14 +361,48 @@ bool CollisionWorld::scene_placed(Contact* contact) noexcept {
   return true;
 }
 
-bool CollisionWorld::hand_self_free(const FramePoses& poses, Contact* contact) noexcept {
-  place_shapes(poses);
-  return hand_self_placed(contact);
+bool CollisionWorld::within_ranges(const DofVector& q) const noexcept {
+  if (q.size() != robot_->dof_count) return false;
+  for (int d = 0; d < robot_->dof_count; ++d) {
+    // Written so that NaN fails.
+    if (!(q[d] >= range_lo_[static_cast<std::size_t>(d)] && q[d] <= range_hi_[static_cast<std::size_t>(d)])) return false;
+  }
+  return true;
 }
 
-bool CollisionWorld::arm_self_free(const FramePoses& poses, Contact* contact) noexcept {
+void CollisionWorld::forward(const DofVector& q, FramePoses& out) const noexcept {
+  // frame_local_pose() and forward_kinematics_from(), with the same
+  // arithmetic in the same order (an identity `pre` multiplies exactly).
+  const RobotModel& r = *robot_;
+  out.count = r.frame_count;
+  for (int i = 0; i < r.frame_count; ++i) {
+    const FrameModel& f = r.frames[static_cast<std::size_t>(i)];
+    const FrameTrig& c = trig_[static_cast<std::size_t>(i)];
+    Pose local;
+    if (c.fixed) {
+      local = c.local;
+    } else {
+      const double theta = f.theta + f.sign * f.ratio * q[f.dof];
+      const double ct = std::cos(theta), st = std::sin(theta);
+      Pose dh;
+      dh.R << ct, -st, 0.0,
+              st * c.ca, ct * c.ca, -c.sa,
+              st * c.sa, ct * c.sa, c.ca;
+      dh.t = Vec3(f.a, -c.sa * f.d, c.ca * f.d);
+      local = c.pre_identity ? dh : f.pre * dh;
+    }
+    out.world[static_cast<std::size_t>(i)] = f.parent < 0 ? local : out.world[static_cast<std::size_t>(f.parent)] * local;
+  }
+}
+
+bool CollisionWorld::hand_self_free(const FramePoses& poses, Contact* contact, bool in_ranges) noexcept {
   place_shapes(poses);
-  return arm_self_placed(contact);
+  return hand_self_placed(contact, in_ranges);
+}
+
+bool CollisionWorld::arm_self_free(const FramePoses& poses, Contact* contact, bool in_ranges) noexcept {
+  place_shapes(poses);
+  return arm_self_placed(contact, in_ranges);
 }
 
 bool CollisionWorld::scene_free(const FramePoses& poses, Contact* contact) noexcept {
@@ -218,16 +410,21 @@ bool CollisionWorld::scene_free(const FramePoses& poses, Contact* contact) noexc
   return scene_placed(contact);
 }
 
-bool CollisionWorld::poses_free(const FramePoses& poses, bool check_hand_self, Contact* contact) noexcept {
+bool CollisionWorld::poses_free(const FramePoses& poses, bool check_hand_self, Contact* contact, bool in_ranges) noexcept {
   place_shapes(poses);
-  return (!check_hand_self || hand_self_placed(contact)) && arm_self_placed(contact) && scene_placed(contact);
+  return (!check_hand_self || hand_self_placed(contact, in_ranges)) && arm_self_placed(contact, in_ranges) &&
+         scene_placed(contact);
 }
 
 bool CollisionWorld::config_free(const DofVector& q, Contact* contact) noexcept {
   ++checks;
   if (contact != nullptr) *contact = Contact{};
-  forward_kinematics(*robot_, q, poses_);
-  return poses_free(poses_, true, contact);
+  if (fast_paths) {
+    forward(q, poses_);
+  } else {
+    forward_kinematics(*robot_, q, poses_);
+  }
+  return poses_free(poses_, true, contact, within_ranges(q));
 }
 
 }  // namespace handplan

@@ -118,8 +118,8 @@ Status ConfigChecker::init(const RobotModel* robot, const Scene* scene) noexcept
 
 bool ConfigChecker::hand_self_valid(const DofVector& x, Contact* contact) noexcept {
   space_.to_joints(x, q_);
-  forward_kinematics(space_.robot(), q_, poses_);
-  return world_.hand_self_free(poses_, contact);
+  world_.forward(q_, poses_);
+  return world_.hand_self_free(poses_, contact, world_.within_ranges(q_));
 }
 
 bool ConfigChecker::valid(const DofVector& x, Rejection* why, Contact* contact, int hand_self_known) noexcept {
@@ -132,10 +132,10 @@ bool ConfigChecker::valid(const DofVector& x, Rejection* why, Contact* contact, 
     return false;
   };
   if (!space_.to_joints(x, q_)) return reject(Rejection::JointRange);
-  forward_kinematics(space_.robot(), q_, poses_);
+  world_.forward(q_, poses_);
   ++world_.checks;
   if (hand_self_known == 0) return reject(Rejection::HandSelf);
-  if (!world_.poses_free(poses_, hand_self_known < 0, c)) {
+  if (!world_.poses_free(poses_, hand_self_known < 0, c, world_.within_ranges(q_))) {
     if (c->kind == ContactKind::Scene) return reject(Rejection::Scene);
     const RobotModel& r = space_.robot();
     const bool hand_pair = r.shapes[static_cast<std::size_t>(c->a)].hand && r.shapes[static_cast<std::size_t>(c->b)].hand;

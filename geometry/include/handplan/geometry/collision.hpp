@@ -24,6 +24,7 @@ struct CollisionStats {
   std::uint64_t iteration_caps = 0;   // libccd ran out of iterations (counted as collision)
   std::uint64_t uncertified = 0;      // libccd said "apart" without a separating direction to
                                       // prove it (counted as collision, see docs/COLLISION.md)
+  std::uint64_t axis_rejects = 0;     // proven apart by separated_along() before the narrow phase
 };
 
 // A shape placed in the world: `pose` is the world pose of the shape's own
@@ -58,6 +59,22 @@ struct CcdSettings {
 };
 bool shapes_intersect(const PlacedShape& a, const PlacedShape& b, const CcdSettings& settings,
                       CollisionStats* stats = nullptr) noexcept;
+// The same; when the answer is "apart" by libccd's certificate, *axis (if
+// not null) is set to the separating direction found (world frame, from a
+// towards b), else left alone. Callers keep it for separated_along().
+bool shapes_intersect(const PlacedShape& a, const PlacedShape& b, const CcdSettings& settings,
+                      CollisionStats* stats, Vec3* axis) noexcept;
+
+// Does shapes_intersect(a, b) take libccd (rather than a closed form)?
+bool pair_needs_ccd(ShapeType a, ShapeType b) noexcept;
+
+// A cheap proof of "apart": the support heights of both inflated shapes
+// along the world direction u (from a towards b; need not be unit). True
+// when the shapes are separated along u by more than `band` times their
+// reach (both bounding radii and margins); shapes_intersect then answers
+// false as well, since it is tight beyond 1e-7 of the reach
+// (docs/COLLISION.md). False for u = 0, null shapes and empty hulls.
+bool separated_along(const PlacedShape& a, const PlacedShape& b, const Vec3& u, double band = 1e-6) noexcept;
 
 // Squared distance between segments [p0,p1] and [q0,q1] (closed form).
 double segment_segment_distance_sq(const Vec3& p0, const Vec3& p1, const Vec3& q0, const Vec3& q1) noexcept;

@@ -61,11 +61,22 @@ class CollisionWorld {
   bool config_free(const DofVector& q, Contact* contact = nullptr) noexcept;
   // Everything on poses computed by forward_kinematics(); the hand's self pairs
   // only when check_hand_self (a caller that knows the verdict skips them).
-  bool poses_free(const FramePoses& poses, bool check_hand_self, Contact* contact = nullptr) noexcept;
+  // `in_ranges`: the poses come from a q with within_ranges(q); then only the
+  // self pairs that can meet somewhere in the joint ranges are tested (the
+  // others are proven apart at init: same verdicts, docs/PERFORMANCE.md).
+  bool poses_free(const FramePoses& poses, bool check_hand_self, Contact* contact = nullptr,
+                  bool in_ranges = false) noexcept;
   // The parts, on poses computed by forward_kinematics().
-  bool hand_self_free(const FramePoses& poses, Contact* contact = nullptr) noexcept;
-  bool arm_self_free(const FramePoses& poses, Contact* contact = nullptr) noexcept;
+  bool hand_self_free(const FramePoses& poses, Contact* contact = nullptr, bool in_ranges = false) noexcept;
+  bool arm_self_free(const FramePoses& poses, Contact* contact = nullptr, bool in_ranges = false) noexcept;
   bool scene_free(const FramePoses& poses, Contact* contact = nullptr) noexcept;
+
+  // Is every DOF of q inside its range (widened by 1e-6 rad), so that the
+  // culled self-pair lists apply?
+  bool within_ranges(const DofVector& q) const noexcept;
+  // forward_kinematics() of the bound robot, bit for bit, with the constant
+  // parts of each frame's pose computed once at init.
+  void forward(const DofVector& q, FramePoses& out) const noexcept;
 
   // First frame index of the hand (the palm's first child); frames before it
   // depend on the arm DOF only.
@@ -73,16 +84,32 @@ class CollisionWorld {
   int hand_pair_count() const noexcept { return hand_pair_count_; }
   int arm_pair_count() const noexcept { return arm_pair_count_; }
   const ShapePair& hand_pair(int i) const noexcept { return hand_pairs_[static_cast<std::size_t>(i)]; }
+  // The pairs left after the init-time proof (the ones that can meet).
+  int hand_live_count() const noexcept { return hand_live_count_; }
+  int arm_live_count() const noexcept { return arm_live_count_; }
 
+  // false: the reference path (every self pair, no shortcuts before the
+  // narrow phase): the tests compare it with the default on random sweeps.
+  bool fast_paths = true;
   CollisionStats stats;          // narrow-phase counters, accumulated
   std::uint64_t checks = 0;      // config_free calls
 
  private:
   // World pose of every shape and its broad-phase capsule, once per check.
   void place_shapes(const FramePoses& poses) noexcept;
-  bool pair_free(int sa, int sb) noexcept;
-  bool hand_self_placed(Contact* contact) noexcept;
-  bool arm_self_placed(Contact* contact) noexcept;
+  // A separating direction found last time for a pair (world frame, float:
+  // any direction is a valid candidate, its precision does not matter).
+  struct AxisHint {
+    float x = 0.0f, y = 0.0f, z = 0.0f;
+  };
+  bool pair_free(int sa, int sb, AxisHint* hint) noexcept;
+  bool pairs_free(const ShapePair* pairs, int count, AxisHint* hints, Contact* contact) noexcept;
+  // The narrow phase of a pair that passed the broad phase; with a hint, a
+  // separating axis is tried first (the hint, then the line of centres).
+  bool narrow_intersect(const PlacedShape& a, const Vec3& centre_a, const PlacedShape& b, const Vec3& centre_b,
+                        AxisHint* hint) noexcept;
+  bool hand_self_placed(Contact* contact, bool in_ranges) noexcept;
+  bool arm_self_placed(Contact* contact, bool in_ranges) noexcept;
   bool scene_placed(Contact* contact) noexcept;
 
   const RobotModel* robot_ = nullptr;
@@ -92,6 +119,25 @@ class CollisionWorld {
   int arm_pair_count_ = 0;
   std::array<ShapePair, kMaxSelfPairs> hand_pairs_{};
   std::array<ShapePair, kMaxSelfPairs> arm_pairs_{};
+  // The same lists without the pairs proven never to meet within the ranges.
+  int hand_live_count_ = 0;
+  int arm_live_count_ = 0;
+  std::array<ShapePair, kMaxSelfPairs> hand_live_{};
+  std::array<ShapePair, kMaxSelfPairs> arm_live_{};
+  std::array<double, kMaxDofs> range_lo_{}, range_hi_{};
+  // Per frame, for forward(): cos/sin of alpha, whether `pre` is the identity,
+  // and the whole local pose of a frame without a DOF.
+  struct FrameTrig {
+    double ca = 1.0, sa = 0.0;
+    bool pre_identity = false;
+    bool fixed = false;
+    Pose local;
+  };
+  std::array<FrameTrig, kMaxFrames> trig_{};
+  bool proof_valid_ = false;
+  std::uint64_t proof_fingerprint_ = 0;
+  std::array<AxisHint, kMaxSelfPairs> hand_hints_{}, arm_hints_{};   // per live pair
+  std::array<AxisHint, kMaxRobotShapes * kMaxObstacles> scene_hints_{};
   std::array<BoundingSphere, kMaxRobotShapes> robot_bounds_{};    // in shape frames
   std::array<BoundingSphere, kMaxObstacles> obstacle_bounds_{};   // in the world
   std::array<Vec3, kMaxObstacles> obstacle_box_center_{};         // an AABB in each obstacle's own frame
@@ -100,6 +146,8 @@ class CollisionWorld {
   // Per check: shape poses and bound capsules in the world.
   std::array<Pose, kMaxRobotShapes> shape_world_{};
   std::array<Vec3, kMaxRobotShapes> bound_w0_{}, bound_w1_{};
+  std::array<Vec3, kMaxRobotShapes> box_lo_{}, box_hi_{};          // world boxes of the bound capsules
+  std::array<Vec3, kMaxObstacles> world_lo_{}, world_hi_{};        // world boxes of the obstacles
   FramePoses poses_;
 };
 

@@ -1,0 +1,301 @@
+#include "pair_reach.hpp"
+
+#include <array>
+#include <cmath>
+#include <cstdint>
+
+#include "handplan/geometry/collision_world.hpp"
+#include "handplan/geometry/kinematics.hpp"
+
+namespace handplan::detail {
+namespace {
+
+constexpr double kTwoPi = 2.0 * M_PI;
+// Outward widening of every cos/sin bound (libm's error is below 1 ulp).
+constexpr double kTrigSlack = 1e-12;
+// Random joint vectors tried for a witness before the proof starts.
+constexpr int kWitnessSamples = 256;
+
+struct Iv {
+  double lo = 0.0, hi = 0.0;
+};
+Iv point(double x) noexcept { return Iv{x, x}; }
+Iv operator+(Iv a, Iv b) noexcept { return Iv{a.lo + b.lo, a.hi + b.hi}; }
+Iv operator*(double c, Iv a) noexcept { return c >= 0.0 ? Iv{c * a.lo, c * a.hi} : Iv{c * a.hi, c * a.lo}; }
+Iv operator*(Iv a, Iv b) noexcept {
+  const double p[4] = {a.lo * b.lo, a.lo * b.hi, a.hi * b.lo, a.hi * b.hi};
+  Iv r{p[0], p[0]};
+  for (double x : p) {
+    r.lo = x < r.lo ? x : r.lo;
+    r.hi = x > r.hi ? x : r.hi;
+  }
+  return r;
+}
+
+// cos over [a, b], b >= a.
+Iv cos_iv(double a, double b) noexcept {
+  if (b - a >= kTwoPi) return Iv{-1.0, 1.0};
+  const double ca = std::cos(a), cb = std::cos(b);
+  Iv r{ca < cb ? ca : cb, ca > cb ? ca : cb};
+  if (kTwoPi * std::ceil(a / kTwoPi) <= b) r.hi = 1.0;                   // a maximum 2k pi inside
+  if (M_PI + kTwoPi * std::ceil((a - M_PI) / kTwoPi) <= b) r.lo = -1.0;   // a minimum (2k+1) pi inside
+  return Iv{r.lo - kTrigSlack, r.hi + kTrigSlack};
+}
+Iv sin_iv(double a, double b) noexcept { return cos_iv(a - 0.5 * M_PI, b - 0.5 * M_PI); }
+
+struct IvPose {
+  std::array<std::array<Iv, 3>, 3> R{};
+  std::array<Iv, 3> t{};
+  static IvPose identity() noexcept {
+    IvPose p;
+    for (int i = 0; i < 3; ++i) p.R[static_cast<std::size_t>(i)][static_cast<std::size_t>(i)] = point(1.0);
+    return p;
+  }
+};
+
+IvPose compose(const IvPose& a, const IvPose& b) noexcept {
+  IvPose r;
+  for (std::size_t i = 0; i < 3; ++i) {
+    for (std::size_t j = 0; j < 3; ++j) {
+      r.R[i][j] = a.R[i][0] * b.R[0][j] + a.R[i][1] * b.R[1][j] + a.R[i][2] * b.R[2][j];
+    }
+    r.t[i] = a.R[i][0] * b.t[0] + a.R[i][1] * b.t[1] + a.R[i][2] * b.t[2] + a.t[i];
+  }
+  return r;
+}
+
+// What local_iv needs of a frame, computed once per proof.
+struct FrameConst {
+  const FrameModel* f = nullptr;
+  double ca = 1.0, sa = 0.0;
+  std::array<Iv, 3> t{};   // pre * (a, -sa d, ca d), widened
+  IvPose fixed;            // the whole local pose of a frame without a DOF
+};
+
+FrameConst frame_const(const FrameModel& f) noexcept;
+
+// The frame's pose in its parent for every joint value in [ql, qh]
+// (frame_local_pose's formula, entry by entry).
+IvPose local_iv(const FrameConst& c, double ql, double qh) noexcept {
+  const FrameModel& f = *c.f;
+  if (f.dof < 0) return c.fixed;
+  const double s = f.sign * f.ratio;
+  double th0 = f.theta + s * ql;
+  double th1 = f.theta + s * qh;
+  if (th0 > th1) {
+    const double tmp = th0;
+    th0 = th1;
+    th1 = tmp;
+  }
+  const Iv ct = cos_iv(th0, th1), st = sin_iv(th0, th1);
+  const double ca = c.ca, sa = c.sa;
+  const Iv dh[3][3] = {{ct, -1.0 * st, point(0.0)}, {ca * st, ca * ct, point(-sa)}, {sa * st, sa * ct, point(ca)}};
+  IvPose p;
+  for (std::size_t i = 0; i < 3; ++i) {
+    const auto ii = static_cast<Eigen::Index>(i);
+    for (std::size_t j = 0; j < 3; ++j) {
+      p.R[i][j] = f.pre.R(ii, 0) * dh[0][j] + f.pre.R(ii, 1) * dh[1][j] + f.pre.R(ii, 2) * dh[2][j];
+    }
+  }
+  p.t = c.t;
+  return p;
+}
+
+FrameConst frame_const(const FrameModel& f) noexcept {
+  FrameConst c;
+  c.f = &f;
+  c.ca = std::cos(f.alpha);
+  c.sa = std::sin(f.alpha);
+  const Vec3 t = f.pre.apply(Vec3(f.a, -c.sa * f.d, c.ca * f.d));
+  for (std::size_t i = 0; i < 3; ++i) {
+    // Widened: pre.apply rounds.
+    const double ti = t[static_cast<Eigen::Index>(i)];
+    c.t[i] = Iv{ti - 1e-15 * (1.0 + std::abs(ti)), ti + 1e-15 * (1.0 + std::abs(ti))};
+  }
+  if (f.dof < 0) {
+    FrameModel moving = f;
+    moving.dof = 0;
+    moving.sign = 0.0;  // theta + 0 * q: the fixed angle
+    FrameConst m = c;
+    m.f = &moving;
+    c.fixed = local_iv(m, 0.0, 0.0);
+  }
+  return c;
+}
+
+struct Chain {
+  int count = 0;
+  std::array<int, kMaxFrames> frames{};   // from below the common ancestor down to the shape's frame
+  std::array<FrameConst, kMaxFrames> consts{};
+};
+
+// Frames strictly below `top` down to `f` (top = -1: from the root).
+bool chain_below(const RobotModel& robot, int f, int top, Chain& out) noexcept {
+  std::array<int, kMaxFrames> up{};
+  int n = 0;
+  for (int i = f; i != top; i = robot.frames[static_cast<std::size_t>(i)].parent) {
+    if (i < 0 || n == kMaxFrames) return false;
+    up[static_cast<std::size_t>(n++)] = i;
+  }
+  out.count = n;
+  for (int k = 0; k < n; ++k) {
+    const int fi = up[static_cast<std::size_t>(n - 1 - k)];
+    out.frames[static_cast<std::size_t>(k)] = fi;
+    out.consts[static_cast<std::size_t>(k)] = frame_const(robot.frames[static_cast<std::size_t>(fi)]);
+  }
+  return true;
+}
+
+int common_ancestor(const RobotModel& robot, int fa, int fb) noexcept {
+  for (int i = fa, guard = 0; i >= 0 && guard <= kMaxFrames; i = robot.frames[static_cast<std::size_t>(i)].parent, ++guard) {
+    if (frame_in_subtree(robot, fb, i)) return i;
+  }
+  return -1;
+}
+
+struct Box {
+  std::array<double, kMaxDofs> lo{}, hi{};
+};
+
+// The chain's interval pose for the joint box (slot maps a DOF to its box entry).
+IvPose chain_pose(const Chain& c, const Box& box, const std::array<int, kMaxDofs>& slot) noexcept {
+  IvPose p = IvPose::identity();
+  for (int k = 0; k < c.count; ++k) {
+    const FrameConst& fc = c.consts[static_cast<std::size_t>(k)];
+    double ql = 0.0, qh = 0.0;
+    if (fc.f->dof >= 0) {
+      const auto s = static_cast<std::size_t>(slot[static_cast<std::size_t>(fc.f->dof)]);
+      ql = box.lo[s];
+      qh = box.hi[s];
+    }
+    p = k == 0 ? local_iv(fc, ql, qh) : compose(p, local_iv(fc, ql, qh));
+  }
+  return p;
+}
+
+// The chain's pose at one joint vector q (by slot); not bit-exact with
+// forward_kinematics, it only looks for witnesses.
+Pose chain_pose_at(const Chain& c, const std::array<double, kMaxDofs>& q, const std::array<int, kMaxDofs>& slot) noexcept {
+  Pose p;
+  for (int k = 0; k < c.count; ++k) {
+    const FrameConst& fc = c.consts[static_cast<std::size_t>(k)];
+    const FrameModel& f = *fc.f;
+    const double theta =
+        f.theta + (f.dof >= 0 ? f.sign * f.ratio * q[static_cast<std::size_t>(slot[static_cast<std::size_t>(f.dof)])] : 0.0);
+    const double ct = std::cos(theta), st = std::sin(theta);
+    Pose dh;
+    dh.R << ct, -st, 0.0, st * fc.ca, ct * fc.ca, -fc.sa, st * fc.sa, ct * fc.sa, fc.ca;
+    dh.t = Vec3(f.a, -fc.sa * f.d, fc.ca * f.d);
+    p = p * (f.pre * dh);
+  }
+  return p;
+}
+
+// Axis-aligned box (common-ancestor frame) of the capsule's segment.
+void segment_box(const IvPose& p, const Vec3& p0, const Vec3& p1, Iv out[3]) noexcept {
+  for (std::size_t i = 0; i < 3; ++i) {
+    Iv e[2];
+    const Vec3* ends[2] = {&p0, &p1};
+    for (int k = 0; k < 2; ++k) {
+      const Vec3& v = *ends[k];
+      e[k] = v.x() * p.R[i][0] + v.y() * p.R[i][1] + v.z() * p.R[i][2] + p.t[i];
+    }
+    out[i] = Iv{e[0].lo < e[1].lo ? e[0].lo : e[1].lo, e[0].hi > e[1].hi ? e[0].hi : e[1].hi};
+  }
+}
+
+}  // namespace
+
+bool capsules_may_meet(const RobotModel& robot, int a, int b, double pad, int max_boxes) noexcept {
+  const RobotShape& sa = robot.shapes[static_cast<std::size_t>(a)];
+  const RobotShape& sb = robot.shapes[static_cast<std::size_t>(b)];
+  const int top = common_ancestor(robot, sa.frame, sb.frame);
+  Chain ca, cb;
+  if (!chain_below(robot, sa.frame, top, ca) || !chain_below(robot, sb.frame, top, cb)) return true;
+
+  // The DOFs that move either shape relative to the common ancestor.
+  std::array<int, kMaxDofs> slot{};
+  slot.fill(-1);
+  int n = 0;
+  Box root;
+  for (const Chain* c : {&ca, &cb}) {
+    for (int k = 0; k < c->count; ++k) {
+      const int d = robot.frames[static_cast<std::size_t>(c->frames[static_cast<std::size_t>(k)])].dof;
+      if (d < 0 || d >= robot.dof_count) {
+        if (d >= robot.dof_count) return true;
+        continue;
+      }
+      if (slot[static_cast<std::size_t>(d)] >= 0) continue;
+      const DofModel& m = robot.dofs[static_cast<std::size_t>(d)];
+      if (!(m.lower <= m.upper)) return true;
+      slot[static_cast<std::size_t>(d)] = n;
+      root.lo[static_cast<std::size_t>(n)] = m.lower - kCullRangeSlack;
+      root.hi[static_cast<std::size_t>(n)] = m.upper + kCullRangeSlack;
+      ++n;
+    }
+  }
+
+  const double reach = sa.bound_radius + sb.bound_radius + pad + kCullDistanceSlack;
+  auto meet_at = [&](const std::array<double, kMaxDofs>& q) {
+    const Pose pa = chain_pose_at(ca, q, slot), pb = chain_pose_at(cb, q, slot);
+    return segment_segment_distance_sq(pa.apply(sa.bound_p0), pa.apply(sa.bound_p1), pb.apply(sb.bound_p0),
+                                       pb.apply(sb.bound_p1)) <= reach * reach;
+  };
+  // Witnesses first (cheap, and a pair that meets somewhere is kept anyway):
+  // seeded random joint vectors of the pair's DOFs.
+  std::uint64_t state = 0x9E3779B97F4A7C15ULL * static_cast<std::uint64_t>(a * kMaxRobotShapes + b + 1);
+  for (int i = 0; i < kWitnessSamples; ++i) {
+    std::array<double, kMaxDofs> q{};
+    for (int k = 0; k < n; ++k) {
+      state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+      const double u = static_cast<double>(state >> 11) * (1.0 / 9007199254740992.0);
+      const auto sk = static_cast<std::size_t>(k);
+      q[sk] = root.lo[sk] + u * (root.hi[sk] - root.lo[sk]);
+    }
+    if (meet_at(q)) return true;
+  }
+
+  constexpr int kStack = 64;
+  std::array<Box, kStack> stack{};
+  int depth = 0;
+  stack[static_cast<std::size_t>(depth++)] = root;
+  int evaluated = 0;
+  while (depth > 0) {
+    const Box box = stack[static_cast<std::size_t>(--depth)];
+    if (++evaluated > max_boxes) return true;
+    Iv ba[3], bb[3];
+    segment_box(chain_pose(ca, box, slot), sa.bound_p0, sa.bound_p1, ba);
+    segment_box(chain_pose(cb, box, slot), sb.bound_p0, sb.bound_p1, bb);
+    double gap_sq = 0.0;
+    for (int i = 0; i < 3; ++i) {
+      double g = bb[i].lo - ba[i].hi;
+      const double g2 = ba[i].lo - bb[i].hi;
+      g = g2 > g ? g2 : g;
+      if (g > 0.0) gap_sq += g * g;
+    }
+    if (gap_sq > reach * reach) continue;  // apart in the whole box
+    // A witness: at the box's centre the capsules meet, so the pair is needed.
+    std::array<double, kMaxDofs> mid{};
+    for (int k = 0; k < n; ++k) {
+      const auto sk = static_cast<std::size_t>(k);
+      mid[sk] = 0.5 * (box.lo[sk] + box.hi[sk]);
+    }
+    if (meet_at(mid)) return true;
+    if (n == 0 || depth + 2 > kStack) return true;
+    int widest = 0;
+    for (int i = 1; i < n; ++i) {
+      const auto w = static_cast<std::size_t>(widest), c = static_cast<std::size_t>(i);
+      if (box.hi[c] - box.lo[c] > box.hi[w] - box.lo[w]) widest = i;
+    }
+    const auto w = static_cast<std::size_t>(widest);
+    const double half = 0.5 * (box.lo[w] + box.hi[w]);
+    Box lower = box, upper = box;
+    lower.hi[w] = half;
+    upper.lo[w] = half;
+    stack[static_cast<std::size_t>(depth++)] = upper;
+    stack[static_cast<std::size_t>(depth++)] = lower;
+  }
+  return false;
+}
+
+}  // namespace handplan::detail
