@@ -5,6 +5,7 @@
 #include <sys/stat.h>
 
 #include "handplan/geometry/collision_world.hpp"
+#include "planner_params_io.hpp"
 #include "pmd_io.hpp"
 
 namespace handplan::io {
@@ -310,6 +311,15 @@ std::unique_ptr<RobotModel> load_robot(const std::string& path, RobotInfo* info_
   for (int s = 0; s < robot->shape_count; ++s) {
     RobotShape& rs = robot->shapes[static_cast<std::size_t>(s)];
     rs.hand = hand_root >= 0 && frame_in_subtree(*robot, rs.frame, hand_root);
+  }
+
+  // ---- planner defaults (optional): a robot with wide joint ranges wants finer
+  // steps in normalized units; a scenario's planner block overrides them --------------
+  top.string_or("planner_rationale", "");
+  if (top.has("planner")) {
+    JsonObject planner = top.object("planner");
+    read_planner_block(planner, info.planner, nullptr);
+    info.has_planner_defaults = true;
   }
 
   // ---- the PMD model -------------------------------------------------------------------

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "handplan/geometry/robot_model.hpp"
+#include "handplan/planner/params.hpp"
 #include "json_reader.hpp"
 
 namespace handplan::io {
@@ -20,6 +21,10 @@ struct RobotInfo {
   std::vector<std::string> kautham_frame_names;
   Vec3 fingertip = Vec3::Zero();        // point in every *_distal frame (m)
   std::string angle_unit = "deg";
+  // The robot's planner defaults: PlannerParams{} with the robot file's
+  // optional "planner" block applied (scenarios start from these).
+  PlannerParams planner;
+  bool has_planner_defaults = false;
 };
 
 // The folders searched for robot names: the source tree's config/robots, then

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <sstream>
 
+#include "planner_params_io.hpp"
+
 namespace handplan::io {
 namespace {
 
@@ -78,58 +80,9 @@ GivenConfig read_config(JsonObject& c, const RobotModel& robot, double to_rad) {
   return g;
 }
 
-void read_planner(JsonObject& p, ScenarioFile& s) {
-  PlannerParams& pp = s.params;
-  auto positive = [&](const std::string& key, double fallback) {
-    const double v = p.number_or(key, fallback);
-    if (!(v > 0.0)) p.fail(key, "a positive number");
-    return v;
-  };
-  auto positive_int = [&](const std::string& key, long fallback) {
-    const long v = p.integer_or(key, fallback);
-    if (v <= 0) p.fail(key, "a positive integer");
-    return v;
-  };
-  pp.delta = positive("delta", pp.delta);
-  pp.n_per_dim = static_cast<int>(positive_int("n_per_dim", pp.n_per_dim));
-  if (pp.n_per_dim % 2 != 0) p.fail("n_per_dim", "an even number (N/2 hand configurations at the start, N/2 at the goal)");
-  pp.rho = p.number_or("rho", pp.rho);
-  if (pp.rho < 0.0) p.fail("rho", "a non-negative radius");
-  pp.max_trials = static_cast<int>(positive_int("max_trials", pp.max_trials));
-  if (p.has("seed")) {
-    const long seed = p.integer("seed");
-    if (seed < 0) p.fail("seed", "a non-negative integer");
-    pp.seed = static_cast<std::uint64_t>(seed);
-    s.seed_given = true;
-  }
-  pp.max_nodes = static_cast<int>(p.integer_or("max_nodes", 0));
-  if (pp.max_nodes < 0) p.fail("max_nodes", "a non-negative node cap (0: the compiled capacity)");
-  pp.k_neighbors = static_cast<int>(positive_int("k_neighbors", pp.k_neighbors));
-  pp.edge_resolution = positive("edge_resolution", pp.edge_resolution);
-  const std::string mode = p.string_or("mode", pp.mode == EdgeMode::Lazy ? "lazy" : "paper");
-  if (mode == "lazy") {
-    pp.mode = EdgeMode::Lazy;
-  } else if (mode == "paper") {
-    pp.mode = EdgeMode::Paper;
-  } else {
-    p.fail("mode", "\"paper\" or \"lazy\"");
-  }
-  const std::string ordering = p.string_or("ordering", "projection");
-  if (ordering == "projection") {
-    pp.ordering = PmdOrdering::ByProjection;
-  } else if (ordering == "box_size") {
-    pp.ordering = PmdOrdering::ByBoxSize;
-  } else {
-    p.fail("ordering", "\"projection\" (the paper's |p·e_i| criterion) or \"box_size\"");
-  }
-  pp.smoothing = p.boolean_or("smoothing", pp.smoothing);
-  pp.smoothing_attempts = static_cast<int>(p.integer_or("smoothing_attempts", pp.smoothing_attempts));
-  pp.max_checks = p.integer_or("max_checks", 0);
-  if (pp.max_checks < 0) p.fail("max_checks", "a non-negative check budget (0: unlimited)");
-  pp.max_dimension = static_cast<int>(p.integer_or("max_dimension", 0));
-  if (pp.max_dimension < 0) p.fail("max_dimension", "a non-negative dimension cap (0: all H)");
-  p.reject_unknown_keys();
-}
+// The scenario's block on top of the robot file's defaults (s.params starts
+// as those, see load_scenario).
+void read_planner(JsonObject& p, ScenarioFile& s) { read_planner_block(p, s.params, &s.seed_given); }
 
 }  // namespace
 
@@ -172,6 +125,9 @@ ScenarioFile load_scenario(const std::string& path) {
     read_obstacle(o, i, to_rad, s.scene->obstacles[i]);
     s.scene->count = static_cast<int>(i + 1);
   }
+
+  // The robot's planner defaults first; the scenario's block overrides them.
+  s.params = s.robot_info.planner;
 
   JsonObject start = top.object("start");
   s.start = read_config(start, *s.robot, to_rad);

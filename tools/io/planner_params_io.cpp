@@ -1,0 +1,65 @@
+#include "planner_params_io.hpp"
+
+namespace handplan::io {
+
+void read_planner_block(JsonObject& p, PlannerParams& pp, bool* seed_given) {
+  auto positive = [&](const std::string& key, double fallback) {
+    const double v = p.number_or(key, fallback);
+    if (!(v > 0.0)) p.fail(key, "a positive number");
+    return v;
+  };
+  auto positive_int = [&](const std::string& key, long fallback) {
+    const long v = p.integer_or(key, fallback);
+    if (v <= 0) p.fail(key, "a positive integer");
+    return v;
+  };
+  pp.delta = positive("delta", pp.delta);
+  pp.n_per_dim = static_cast<int>(positive_int("n_per_dim", pp.n_per_dim));
+  if (pp.n_per_dim % 2 != 0) p.fail("n_per_dim", "an even number (N/2 hand configurations at the start, N/2 at the goal)");
+  pp.rho = p.number_or("rho", pp.rho);
+  if (pp.rho < 0.0) p.fail("rho", "a non-negative radius");
+  pp.max_trials = static_cast<int>(positive_int("max_trials", pp.max_trials));
+  if (p.has("seed")) {
+    if (seed_given == nullptr) p.fail("seed", "no seed here (a seed belongs to a scenario or the command line)");
+    const long seed = p.integer("seed");
+    if (seed < 0) p.fail("seed", "a non-negative integer");
+    pp.seed = static_cast<std::uint64_t>(seed);
+    *seed_given = true;
+  }
+  pp.max_nodes = static_cast<int>(p.integer_or("max_nodes", pp.max_nodes));
+  if (pp.max_nodes < 0) p.fail("max_nodes", "a non-negative node cap (0: the compiled capacity)");
+  pp.k_neighbors = static_cast<int>(positive_int("k_neighbors", pp.k_neighbors));
+  pp.edge_resolution = positive("edge_resolution", pp.edge_resolution);
+  const std::string mode = p.string_or("mode", pp.mode == EdgeMode::Lazy ? "lazy" : "paper");
+  if (mode == "lazy") {
+    pp.mode = EdgeMode::Lazy;
+  } else if (mode == "paper") {
+    pp.mode = EdgeMode::Paper;
+  } else {
+    p.fail("mode", "\"paper\" or \"lazy\"");
+  }
+  const std::string ordering =
+      p.string_or("ordering", pp.ordering == PmdOrdering::ByProjection ? "projection" : "box_size");
+  if (ordering == "projection") {
+    pp.ordering = PmdOrdering::ByProjection;
+  } else if (ordering == "box_size") {
+    pp.ordering = PmdOrdering::ByBoxSize;
+  } else {
+    p.fail("ordering", "\"projection\" (the paper's |p·e_i| criterion) or \"box_size\"");
+  }
+  pp.smoothing = p.boolean_or("smoothing", pp.smoothing);
+  pp.smoothing_attempts = static_cast<int>(p.integer_or("smoothing_attempts", pp.smoothing_attempts));
+  pp.max_checks = p.integer_or("max_checks", pp.max_checks);
+  if (pp.max_checks < 0) p.fail("max_checks", "a non-negative check budget (0: unlimited)");
+  pp.max_dimension = static_cast<int>(p.integer_or("max_dimension", pp.max_dimension));
+  if (pp.max_dimension < 0) p.fail("max_dimension", "a non-negative dimension cap (0: all H)");
+  // The full-space baselines' steps, in the same normalized units (a robot with
+  // wide joint ranges wants them smaller, like delta and rho).
+  pp.prm_radius = p.number_or("prm_radius", pp.prm_radius);
+  if (pp.prm_radius < 0.0) p.fail("prm_radius", "a non-negative radius (0: k nearest only)");
+  pp.prm_batch = static_cast<int>(positive_int("prm_batch", pp.prm_batch));
+  pp.rrt_step = positive("rrt_step", pp.rrt_step);
+  p.reject_unknown_keys();
+}
+
+}  // namespace handplan::io
