@@ -43,6 +43,12 @@ if(HANDPLAN_BUILD_TOOLS)
   string(STRIP "${_hp_emulator} $<TARGET_FILE:handplan>" _hp_cli)
   target_compile_definitions(handplan_tests_tools PRIVATE HANDPLAN_CLI="${_hp_cli}")
   add_dependencies(handplan_tests_tools handplan)
+  # The scene generator and checks (tools/scenes), the scaling study and its
+  # program (tools/scaling; started like the CLI, through the emulator if any).
+  target_link_libraries(handplan_tests_tools PRIVATE handplan_scenes handplan_scaling)
+  string(STRIP "${_hp_emulator} $<TARGET_FILE:handplan-scaling>" _hp_scaling)
+  target_compile_definitions(handplan_tests_tools PRIVATE HANDPLAN_SCALING="${_hp_scaling}")
+  add_dependencies(handplan_tests_tools handplan-scaling)
   # handplan-ompl-bench's test (test_ompl_bench.cpp) exists only where the
   # program is built (libompl-dev found, tools/ompl_bench/CMakeLists.txt).
   if(TARGET handplan-ompl-bench)

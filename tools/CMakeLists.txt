@@ -68,6 +68,7 @@ add_subdirectory(ompl_bench)
 
 # Harder scenes and the scaling study (tools/scenes/, tools/scaling/).
 add_subdirectory(scenes)
+add_subdirectory(scaling)
 
 # Cross builds' host side: the firmware scenario generator, the result diff,
 # the firmware's printing code built for this machine (tools/cross/, docs/CROSS.md).
