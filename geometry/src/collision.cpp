@@ -161,11 +161,25 @@ bool pair_needs_ccd(ShapeType a, ShapeType b) noexcept {
 }
 
 namespace {
-// Support height of the inflated shape along the unit world direction u.
+// Support height of the inflated shape along the unit world direction u:
+// max over the shape of x.u = max over the core of y.(R^T u) + t.u. Hulls
+// need only the largest dot product, not the vertex (a branch-free loop).
 double support_height(const PlacedShape& s, const Vec3& u) noexcept {
   const Vec3 local = s.pose.R.transpose() * u;
-  const Vec3 p = s.pose.apply(detail::core_support(*s.shape, local));
-  return p.dot(u) + detail::core_radius(*s.shape) + s.margin;
+  double h = 0.0;
+  if (s.shape->type == ShapeType::Convex) {
+    const int n = vertex_count(*s.shape);
+    const double dx = local.x(), dy = local.y(), dz = local.z();
+    const Vec3* v = s.shape->vertices.data();
+    h = v[0].x() * dx + v[0].y() * dy + v[0].z() * dz;
+    for (int i = 1; i < n; ++i) {
+      const double d = v[i].x() * dx + v[i].y() * dy + v[i].z() * dz;
+      h = d > h ? d : h;
+    }
+  } else {
+    h = detail::core_support(*s.shape, local).dot(local);
+  }
+  return h + s.pose.t.dot(u) + detail::core_radius(*s.shape) + s.margin;
 }
 }  // namespace
 

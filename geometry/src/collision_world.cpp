@@ -121,6 +121,7 @@ Status CollisionWorld::init(const RobotModel* robot, const Scene* scene) noexcep
     const RobotShape& sa = robot->shapes[static_cast<std::size_t>(a)];
     if (sa.frame < 0 || sa.frame >= robot->frame_count) return Status::InvalidArgument;
     robot_bounds_[static_cast<std::size_t>(a)] = bounding_sphere(sa.shape);
+    local_identity_[static_cast<std::size_t>(a)] = sa.shape.local.R == Mat3::Identity() && sa.shape.local.t == Vec3::Zero();
     capsule_reach_[static_cast<std::size_t>(a)] = 0.5 * (sa.bound_p1 - sa.bound_p0).norm() + sa.bound_radius;
     for (int b = a + 1; b < robot->shape_count; ++b) {
       const RobotShape& sb = robot->shapes[static_cast<std::size_t>(b)];
@@ -221,7 +222,8 @@ void CollisionWorld::place_shapes(const FramePoses& poses) noexcept {
     const auto i = static_cast<std::size_t>(a);
     const RobotShape& rs = robot_->shapes[i];
     const Pose& frame = poses.world[static_cast<std::size_t>(rs.frame)];
-    shape_world_[i] = frame * rs.shape.local;
+    // An identity `local` multiplies exactly: skip the product (fast path).
+    shape_world_[i] = fast_paths && local_identity_[i] ? frame : frame * rs.shape.local;
     bound_w0_[i] = frame.apply(rs.bound_p0);
     bound_w1_[i] = frame.apply(rs.bound_p1);
     const Vec3 r = Vec3::Constant(rs.bound_radius);

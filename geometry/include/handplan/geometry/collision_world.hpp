@@ -142,6 +142,7 @@ class CollisionWorld {
   std::array<BoundingSphere, kMaxObstacles> obstacle_bounds_{};   // in the world
   std::array<Vec3, kMaxObstacles> obstacle_box_center_{};         // an AABB in each obstacle's own frame
   std::array<Vec3, kMaxObstacles> obstacle_box_half_{};
+  std::array<bool, kMaxRobotShapes> local_identity_{};              // shape.local is the identity
   std::array<double, kMaxRobotShapes> capsule_reach_{};           // half length + radius of each bound capsule
   // Per check: shape poses and bound capsules in the world.
   std::array<Pose, kMaxRobotShapes> shape_world_{};
