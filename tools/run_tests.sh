@@ -35,5 +35,5 @@ if [ "${HANDPLAN_SKIP_CROSS:-0}" != "1" ]; then
   # The emulated suites run reduced seeded sweeps (qemu-user is several times
   # slower); the firmware step reuses the release build's host tools.
   HANDPLAN_HOST_BUILD=build HANDPLAN_CROSS_JOBS="$jobs" \
-    HANDPLAN_CROSS_SWEEP_COUNT=${HANDPLAN_CROSS_SWEEP_COUNT:-50} bash tools/cross/run_cross.sh
+    HANDPLAN_CROSS_SWEEP_COUNT=${HANDPLAN_CROSS_SWEEP_COUNT:-10} bash tools/cross/run_cross.sh
 fi

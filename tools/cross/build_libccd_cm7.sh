@@ -32,7 +32,7 @@ fi
 cmake -S "$src" -B "$tp/build-libccd-cm7" -G Ninja \
   -DCMAKE_TOOLCHAIN_FILE="$root/cmake/toolchains/cortex-m7.cmake" \
   -DCMAKE_BUILD_TYPE=Release -DBUILD_SHARED_LIBS=OFF -DBUILD_TESTING=OFF \
-  -DENABLE_DOUBLE_PRECISION=ON -DLIBM_LIBRARY:STRING=m \
+  -DENABLE_DOUBLE_PRECISION=ON -DLIBM_LIBRARY:STRING=m -DHANDPLAN_BUILDING_LIBCCD=ON \
   -DCMAKE_INSTALL_PREFIX="$prefix" >/dev/null
 cmake --build "$tp/build-libccd-cm7" -j 1
 cmake --install "$tp/build-libccd-cm7" >/dev/null

@@ -22,24 +22,35 @@
 # with the host's (reported, not a failure).
 # Environment:
 #   HANDPLAN_CROSS_JOBS         build and ctest jobs (default: nproc)
-#   HANDPLAN_CROSS_SWEEP_COUNT  HANDPLAN_SWEEP_COUNT for the emulated suites (default 50)
+#   HANDPLAN_CROSS_SWEEP_COUNT  HANDPLAN_SWEEP_COUNT for the emulated suites (default 10,
+#                               as the sanitizer build: qemu-user is several times slower)
 #   HANDPLAN_HOST_BUILD         the host build holding the handplan CLI and tools/cross
 #                               (default: build; configured and built as needed, only
-#                               the three targets used here)
+#                               the targets used here)
 #   HANDPLAN_CROSS_ALL_TARGETS  1: build every target of the cross builds, not only
 #                               the test suites
 set -euo pipefail
 root=$(cd "$(dirname "$0")/../.." && pwd)
 cd "$root"
 jobs=${HANDPLAN_CROSS_JOBS:-$(nproc)}
-sweep=${HANDPLAN_CROSS_SWEEP_COUNT:-50}
+sweep=${HANDPLAN_CROSS_SWEEP_COUNT:-10}
 host_build=${HANDPLAN_HOST_BUILD:-build}
 case "$host_build" in /*) ;; *) host_build=$root/$host_build ;; esac
 
 sudo_cmd=()
 if [ "$(id -u)" -ne 0 ]; then sudo_cmd=(sudo); fi
 
-stamp() { echo "== cross: $* ($(date +%H:%M:%S), ${SECONDS}s since start)"; }
+# A step's start, with the wall time so far and the CPU time of everything run
+# (user + system, this shell's children; on a loaded machine it tells more).
+# (`times` must run in this shell, not in a pipeline's subshell.)
+times_file=$(mktemp)
+trap 'rm -f "$times_file"' EXIT
+stamp() {
+  local cpu
+  times >"$times_file"
+  cpu=$(tail -n 1 "$times_file" | awk '{ split($1, u, /[ms]/); split($2, s, /[ms]/); printf "%.0f", u[1] * 60 + u[2] + s[1] * 60 + s[2] }')
+  echo "== cross: $* ($(date +%H:%M:%S), ${SECONDS}s since start, ${cpu}s CPU)"
+}
 
 # ---- install -----------------------------------------------------------------
 packages=(
