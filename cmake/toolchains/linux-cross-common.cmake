@@ -15,6 +15,10 @@ set(CMAKE_C_COMPILER ${HANDPLAN_CROSS_TRIPLE}-gcc)
 set(CMAKE_CXX_COMPILER ${HANDPLAN_CROSS_TRIPLE}-g++)
 set(CMAKE_LIBRARY_ARCHITECTURE ${HANDPLAN_CROSS_TRIPLE})
 set(CMAKE_CROSSCOMPILING_EMULATOR ${HANDPLAN_CROSS_QEMU} -L /usr/${HANDPLAN_CROSS_TRIPLE})
+# The cross GCC 12 at -O3 (armhf's, as arm-none-eabi's) reports fully assigned
+# Eigen temporaries (pmd_model.cpp's Gram matrix) as maybe uninitialized: a
+# visible warning, not a build failure.
+set(CMAKE_CXX_FLAGS_INIT "-Wno-error=maybe-uninitialized")
 
 # Programs (code generators, ...) are the host's; libraries and packages are
 # searched in the normal prefixes, where multiarch keeps each architecture in

@@ -27,8 +27,6 @@
 #   HANDPLAN_HOST_BUILD         the host build holding the handplan CLI and tools/cross
 #                               (default: build; configured and built as needed, only
 #                               the targets used here)
-#   HANDPLAN_CROSS_ALL_TARGETS  1: build every target of the cross builds, not only
-#                               the test suites
 set -euo pipefail
 root=$(cd "$(dirname "$0")/../.." && pwd)
 cd "$root"
@@ -114,29 +112,14 @@ step_install() {
 }
 
 # ---- Linux targets under qemu-user ---------------------------------------------
-# The doctest suites (tests/<area>/ -> handplan_tests_<area>) and what they
-# depend on; not the developer tools nobody runs under emulation.
-suite_targets() {
-  local d area
-  for d in tests/*/; do
-    area=$(basename "$d")
-    if compgen -G "$d*.cpp" >/dev/null && [ "$area" != support ] && [ "$area" != install ]; then
-      echo "handplan_tests_$area"
-    fi
-  done
-}
-
 step_linux() {
   local name=$1 triple=$2 qemu=$3 dir=build-cross-$1
   stamp "$name: configure + build ($triple)"
   cmake -S . -B "$dir" -G Ninja -DHANDPLAN_WERROR=ON -DCMAKE_BUILD_TYPE=Release \
     -DCMAKE_TOOLCHAIN_FILE="$root/cmake/toolchains/$triple.cmake" >/dev/null
-  if [ "${HANDPLAN_CROSS_ALL_TARGETS:-0}" = 1 ]; then
-    cmake --build "$dir" -j "$jobs"
-  else
-    mapfile -t targets < <(suite_targets)
-    cmake --build "$dir" -j "$jobs" --target "${targets[@]}"
-  fi
+  # Every target: ctest also runs programs that are not doctest suites (the C
+  # API test, the controller's default run).
+  cmake --build "$dir" -j "$jobs"
   stamp "$name: ctest under qemu (HANDPLAN_SWEEP_COUNT=$sweep)"
   HANDPLAN_SWEEP_COUNT=$sweep ctest --test-dir "$dir" --output-on-failure -j "$jobs"
   # For the record: the target's own plan of scenario 1 against the host's
