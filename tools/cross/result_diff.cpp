@@ -1,4 +1,4 @@
-// handplan_result_diff HOST.json FIRMWARE.json
+// handplan_result_diff HOST.json TARGET.json
 // Compares a firmware image's printed result with `handplan plan --json` for
 // the same scenario and seed: every value the host printed must be in the
 // firmware's output and equal to it, bit for bit (numbers as doubles), except
@@ -100,13 +100,13 @@ int main(int argc, char** argv) {
   std::vector<Difference> diffs;
   compare(host, fw, "", diffs);
   if (diffs.empty()) {
-    std::cout << "identical: every value the host printed equals the firmware's (time_us aside)\n";
+    std::cout << "identical: every value both printed is equal (time_us aside)\n";
     return 0;
   }
   std::cout << "different: " << diffs.size() << " value(s); the first divergence is at " << diffs[0].where
-            << ": host " << diffs[0].host << ", firmware " << diffs[0].firmware << "\n";
+            << ": host " << diffs[0].host << ", target " << diffs[0].firmware << "\n";
   for (std::size_t i = 1; i < diffs.size() && i < 20; ++i) {
-    std::cout << "  " << diffs[i].where << ": host " << diffs[i].host << ", firmware " << diffs[i].firmware << "\n";
+    std::cout << "  " << diffs[i].where << ": host " << diffs[i].host << ", target " << diffs[i].firmware << "\n";
   }
   return 1;
 }
