@@ -4,6 +4,7 @@
 #   tools/run_tests.sh              both builds
 #   HANDPLAN_SKIP_SANITIZE=1 tools/run_tests.sh   without the sanitizer build
 #   HANDPLAN_SKIP_CROSS=1 tools/run_tests.sh      without the cross builds
+#   HANDPLAN_CROSS_STEPS="install armhf firmware" tools/run_tests.sh   only those cross steps
 # Then the cross builds (tools/cross/run_cross.sh, docs/CROSS.md): the suites
 # for aarch64 and armhf Linux under qemu-user, and the Cortex-M7 firmware
 # image (no-heap link check, run on qemu-system-arm mps2-an500, its path
@@ -35,5 +36,6 @@ if [ "${HANDPLAN_SKIP_CROSS:-0}" != "1" ]; then
   # The emulated suites run reduced seeded sweeps (qemu-user is several times
   # slower); the firmware step reuses the release build's host tools.
   HANDPLAN_HOST_BUILD=build HANDPLAN_CROSS_JOBS="$jobs" \
-    HANDPLAN_CROSS_SWEEP_COUNT=${HANDPLAN_CROSS_SWEEP_COUNT:-10} bash tools/cross/run_cross.sh
+    HANDPLAN_CROSS_SWEEP_COUNT=${HANDPLAN_CROSS_SWEEP_COUNT:-10} \
+    bash tools/cross/run_cross.sh ${HANDPLAN_CROSS_STEPS:-install aarch64 armhf firmware}
 fi
