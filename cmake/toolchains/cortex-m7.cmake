@@ -41,6 +41,9 @@ set(CMAKE_EXE_LINKER_FLAGS_INIT "${_hp_cpu} --specs=nano.specs -nostartfiles -Wl
 set(HANDPLAN_CM7_PREFIX "${CMAKE_CURRENT_LIST_DIR}/../../third_party/cortex-m7" CACHE PATH
     "Prefix holding libccd built for the Cortex-M7 (tools/cross/build_libccd_cm7.sh)")
 set(ccd_DIR "${HANDPLAN_CM7_PREFIX}/lib/ccd" CACHE PATH "libccd (double precision) for the Cortex-M7")
+# (libccd's own build, from build_libccd_cm7.sh, sets HANDPLAN_BUILDING_LIBCCD;
+# its configure checks see it too.)
+list(APPEND CMAKE_TRY_COMPILE_PLATFORM_VARIABLES HANDPLAN_BUILDING_LIBCCD)
 if(NOT HANDPLAN_BUILDING_LIBCCD AND NOT EXISTS "${ccd_DIR}/ccd-config.cmake")
   message(WARNING "libccd for the Cortex-M7 is not in ${HANDPLAN_CM7_PREFIX}: run "
                   "tools/cross/build_libccd_cm7.sh first (it builds Debian's libccd source package there)")
