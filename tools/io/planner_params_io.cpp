@@ -49,7 +49,8 @@ void read_planner_block(JsonObject& p, PlannerParams& pp, bool* seed_given) {
   }
   pp.smoothing = p.boolean_or("smoothing", pp.smoothing);
   pp.smoothing_attempts = static_cast<int>(p.integer_or("smoothing_attempts", pp.smoothing_attempts));
-  pp.max_checks = p.integer_or("max_checks", pp.max_checks);
+  // (integer_or takes a long: 32 bits on armhf; the value came from one or is 0.)
+  pp.max_checks = p.integer_or("max_checks", static_cast<long>(pp.max_checks));
   if (pp.max_checks < 0) p.fail("max_checks", "a non-negative check budget (0: unlimited)");
   pp.max_dimension = static_cast<int>(p.integer_or("max_dimension", pp.max_dimension));
   if (pp.max_dimension < 0) p.fail("max_dimension", "a non-negative dimension cap (0: all H)");
