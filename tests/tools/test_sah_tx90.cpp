@@ -5,12 +5,12 @@
 // self-collision exemptions.
 #include <doctest/doctest.h>
 
+#include <cctype>
 #include <cmath>
 #include <fstream>
 #include <map>
 #include <memory>
 #include <nlohmann/json.hpp>
-#include <regex>
 #include <sstream>
 #include <string>
 
@@ -64,11 +64,27 @@ struct KJoint {
   double low = 0, hi = 0;
 };
 
+// The value of attribute `name` in one XML tag; the name must start a word
+// ("a" does not match inside "theta").
 double attr(const std::string& tag, const char* name) {
-  const std::regex re(std::string("\\b") + name + "=\"([^\"]*)\"");
-  std::smatch m;
-  REQUIRE_MESSAGE(std::regex_search(tag, m, re), "attribute " << name << " in " << tag);
-  return std::stod(m[1].str());
+  const std::string key = std::string(name) + "=\"";
+  for (std::size_t at = tag.find(key); at != std::string::npos; at = tag.find(key, at + 1)) {
+    if (at > 0 && std::isalnum(static_cast<unsigned char>(tag[at - 1]))) continue;
+    const std::size_t begin = at + key.size();
+    const std::size_t end = tag.find('"', begin);
+    REQUIRE_MESSAGE(end != std::string::npos, "unterminated attribute " << name << " in " << tag);
+    return std::stod(tag.substr(begin, end - begin));
+  }
+  FAIL("attribute " << name << " missing in " << tag);
+  return 0.0;
+}
+
+// The first tag of `body` that opens with `open` ("<DHPars"), through its '>'; empty if none.
+std::string find_tag(const std::string& body, const std::string& open) {
+  const std::size_t begin = body.find(open);
+  if (begin == std::string::npos) return std::string();
+  const std::size_t end = body.find('>', begin);
+  return end == std::string::npos ? std::string() : body.substr(begin, end - begin + 1);
 }
 
 // Joint name -> joint, in file order (parents first).
@@ -78,26 +94,38 @@ std::vector<std::pair<std::string, KJoint>> read_dh(const std::string& path) {
   ss << in.rdbuf();
   const std::string text = ss.str();
   std::vector<std::pair<std::string, KJoint>> out;
-  const std::regex joint_re("<Joint name=\"([^\"]+)\"[^>]*>([\\s\\S]*?)</Joint>");
-  for (auto it = std::sregex_iterator(text.begin(), text.end(), joint_re); it != std::sregex_iterator(); ++it) {
-    const std::string body = (*it)[2].str();
+  const std::string open = "<Joint name=\"";
+  const std::string close = "</Joint>";
+  for (std::size_t at = text.find(open); at != std::string::npos; at = text.find(open, at + 1)) {
+    const std::size_t name_begin = at + open.size();
+    const std::size_t name_end = text.find('"', name_begin);
+    const std::size_t body_begin = text.find('>', name_end);
+    const std::size_t body_end = text.find(close, body_begin);
+    REQUIRE_MESSAGE(body_end != std::string::npos, "unterminated <Joint> in " << path);
+    const std::string name = text.substr(name_begin, name_end - name_begin);
+    const std::string body = text.substr(body_begin + 1, body_end - body_begin - 1);
     KJoint j;
-    std::smatch m;
-    REQUIRE(std::regex_search(body, m, std::regex("<DHPars[^>]*>")));
-    const std::string dh = m[0].str();
+    const std::string dh = find_tag(body, "<DHPars");
+    REQUIRE_MESSAGE(!dh.empty(), "joint " << name << " has no <DHPars>");
     j.alpha = attr(dh, "alpha");
     j.a = attr(dh, "a");
     j.theta = attr(dh, "theta");
     j.d = attr(dh, "d");
-    if (std::regex_search(body, m, std::regex("<PreTrans[^>]*>"))) {
-      const std::string p = m[0].str();
+    const std::string p = find_tag(body, "<PreTrans");
+    if (!p.empty()) {
       j.pre = trans(attr(p, "X"), attr(p, "Y"), attr(p, "Z")) * axis_angle_m4(attr(p, "WX"), attr(p, "WY"), attr(p, "WZ"), attr(p, "TH"));
     }
-    REQUIRE(std::regex_search(body, m, std::regex("<Limits[^>]*>")));
-    j.low = attr(m[0].str(), "Low");
-    j.hi = attr(m[0].str(), "Hi");
-    if (std::regex_search(body, m, std::regex("<Parent name=\"([^\"]*)\""))) j.parent = m[1].str();
-    out.emplace_back((*it)[1].str(), j);
+    const std::string limits = find_tag(body, "<Limits");
+    REQUIRE_MESSAGE(!limits.empty(), "joint " << name << " has no <Limits>");
+    j.low = attr(limits, "Low");
+    j.hi = attr(limits, "Hi");
+    const std::string parent = find_tag(body, "<Parent name=\"");
+    if (!parent.empty()) {
+      const std::size_t begin = parent.find('"') + 1;
+      j.parent = parent.substr(begin, parent.find('"', begin) - begin);
+    }
+    out.emplace_back(name, j);
+    at = body_end;
   }
   return out;
 }

@@ -7,7 +7,6 @@
 #include <algorithm>
 #include <cstdlib>
 #include <fstream>
-#include <regex>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -98,8 +97,12 @@ TEST_CASE("handplan-scaling: CSV columns and rows, a well-formed SVG with one po
   }
   // Every element that opens closes: <g> groups balance, every polyline is self-closed.
   CHECK(count_of(svg, "<g ") == count_of(svg, "</g>"));
-  const std::regex polyline("<polyline [^>]*/>");
-  CHECK(std::distance(std::sregex_iterator(svg.begin(), svg.end(), polyline), std::sregex_iterator()) == 12);
+  int self_closed = 0;
+  for (std::size_t at = svg.find("<polyline "); at != std::string::npos; at = svg.find("<polyline ", at + 1)) {
+    const std::size_t end = svg.find('>', at);
+    if (end != std::string::npos && svg[end - 1] == '/') ++self_closed;
+  }
+  CHECK(self_closed == 12);
 }
 #endif
 
