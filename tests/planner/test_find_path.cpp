@@ -104,6 +104,61 @@ TEST_CASE("scenario 2 fails at j = 1 and is solved at j = 2 (both edge modes, se
   }
 }
 
+TEST_CASE("the layer trial budget (not the paper's): 0 restores the paper's T trials per hand of S") {
+  // docs/PLANNER.md: once layer_trial_budget trials in a row have failed at a
+  // layer, its remaining hands of S get no trials there.
+  const int runs = test::sweep_count(100);
+  const io::ScenarioFile s1 = io::load_scenario(scenario_path("iros09-scenario1"));
+  const io::ScenarioFile s2 = io::load_scenario(scenario_path("iros09-scenario2"));
+  REQUIRE(s1.params.layer_trial_budget == 100);
+  REQUIRE(s2.params.layer_trial_budget == 100);
+  auto planner = std::make_unique<PmdPlanner<>>();
+  auto paper = std::make_unique<PlanResult>();
+  auto budget = std::make_unique<PlanResult>();
+  SUBCASE("a negative budget is an invalid argument") {
+    REQUIRE(planner->init(s1.robot.get(), s1.scene.get()) == Status::Ok);
+    PlanRequest req = request_for(s1, 1, EdgeMode::Lazy);
+    req.params.layer_trial_budget = -1;
+    CHECK(planner->plan(req, *budget) == Status::InvalidArgument);
+  }
+  SUBCASE("scenario 1: trials there succeed within the budget, so the plans are the paper's") {
+    REQUIRE(planner->init(s1.robot.get(), s1.scene.get()) == Status::Ok);
+    int same = 0;
+    for (int seed = 1; seed <= runs; ++seed) {
+      PlanRequest req = request_for(s1, static_cast<std::uint64_t>(seed) + test::sweep_seed(0), EdgeMode::Lazy);
+      planner->plan(req, *budget);
+      req.params.layer_trial_budget = 0;
+      planner->plan(req, *paper);
+      bool equal = budget->solved == paper->solved && budget->collision_checks == paper->collision_checks &&
+                   budget->nodes == paper->nodes && budget->path.size() == paper->path.size();
+      for (std::size_t i = 0; equal && i < budget->path.size(); ++i) {
+        equal = (budget->path[i].array() == paper->path[i].array()).all();
+      }
+      same += equal ? 1 : 0;
+    }
+    MESSAGE("scenario 1: " << same << "/" << runs << " plans equal with and without the budget");
+    CHECK(same == runs);
+  }
+  SUBCASE("scenario 2: fewer trials at the blocked layers of j = 1, the same j facts with the paper's behaviour") {
+    REQUIRE(planner->init(s2.robot.get(), s2.scene.get()) == Status::Ok);
+    int fewer = 0, paper_at_j2 = 0, paper_at_j1 = 0;
+    for (int seed = 1; seed <= runs; ++seed) {
+      PlanRequest req = request_for(s2, static_cast<std::uint64_t>(seed) + test::sweep_seed(0), EdgeMode::Lazy);
+      planner->plan(req, *budget);
+      req.params.layer_trial_budget = 0;
+      planner->plan(req, *paper);
+      fewer += budget->per_dim[0].samples < paper->per_dim[0].samples ? 1 : 0;
+      paper_at_j1 += paper->solved && paper->dimension == 1 ? 1 : 0;
+      paper_at_j2 += paper->solved && paper->dimension == 2 ? 1 : 0;
+    }
+    MESSAGE("scenario 2: j = 1 cheaper with the budget in " << fewer << "/" << runs << "; paper behaviour: "
+                                                           << paper_at_j2 << "/" << runs << " at j = 2");
+    CHECK(fewer == runs);
+    CHECK(paper_at_j1 == 0);
+    CHECK(paper_at_j2 >= static_cast<int>(std::ceil(0.99 * runs)));
+  }
+}
+
 TEST_CASE("the same seed gives the same path, bit for bit; step() equals plan()") {
   const io::ScenarioFile s = io::load_scenario(scenario_path("iros09-scenario2"));
   auto a = std::make_unique<PmdPlanner<>>();

@@ -19,6 +19,8 @@ void read_planner_block(JsonObject& p, PlannerParams& pp, bool* seed_given) {
   pp.rho = p.number_or("rho", pp.rho);
   if (pp.rho < 0.0) p.fail("rho", "a non-negative radius");
   pp.max_trials = static_cast<int>(positive_int("max_trials", pp.max_trials));
+  pp.layer_trial_budget = static_cast<int>(p.integer_or("layer_trial_budget", pp.layer_trial_budget));
+  if (pp.layer_trial_budget < 0) p.fail("layer_trial_budget", "a non-negative trial count (0: no limit, the paper)");
   if (p.has("seed")) {
     if (seed_given == nullptr) p.fail("seed", "no seed here (a seed belongs to a scenario or the command line)");
     const long seed = p.integer("seed");

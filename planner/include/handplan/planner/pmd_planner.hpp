@@ -117,6 +117,7 @@ class PmdPlanner {
   int set_side_ = 0, set_found_ = 0, set_tries_ = 0;   // BuildSet
   int layer_k_ = 0, layer_s_ = 0, layer_trial_ = -1;    // Layers: trial -1 = the S sample itself
   int layer_nodes_ = 0;
+  int layer_failed_run_ = 0;  // resampling trials failed in a row at this layer
   bool layer_arm_blocked_ = true;
   Contact layer_arm_contact_;
   NodeId first_new_ = 0, connect_next_ = 0;            // Connect
@@ -176,7 +177,7 @@ Status PmdPlanner<MaxNodes, MaxEdges>::begin(const PlanRequest& request, PlanRes
   req_ = request;
   const PlannerParams& p = req_.params;
   if (!(p.delta > 0.0) || p.n_per_dim <= 0 || p.n_per_dim % 2 != 0 || p.max_trials <= 0 || p.rho < 0.0 ||
-      p.k_neighbors <= 0 || p.k_neighbors >= kNearestCapacity || !(p.edge_resolution > 0.0)) {
+      p.layer_trial_budget < 0 || p.k_neighbors <= 0 || p.k_neighbors >= kNearestCapacity || !(p.edge_resolution > 0.0)) {
     return result.status = Status::InvalidArgument;
   }
   checker_.reset_counters();
@@ -272,6 +273,7 @@ Status PmdPlanner<MaxNodes, MaxEdges>::build_set_unit(PlanResult& result) noexce
       layer_s_ = 0;
       layer_trial_ = -1;
       layer_nodes_ = 0;
+      layer_failed_run_ = 0;
       layer_arm_blocked_ = true;
       // The first dimension also connects start and goal themselves: left to
       // the new nodes' choices alone, either could stay isolated.
@@ -321,6 +323,7 @@ Status PmdPlanner<MaxNodes, MaxEdges>::layer_unit(PlanResult& result) noexcept {
     ++layer_k_;
     layer_s_ = 0;
     layer_nodes_ = 0;
+    layer_failed_run_ = 0;
     layer_arm_blocked_ = true;
   };
   if (set_size_ == 0) {
@@ -342,6 +345,7 @@ Status PmdPlanner<MaxNodes, MaxEdges>::layer_unit(PlanResult& result) noexcept {
     }
     if (ok) layer_arm_blocked_ = false;
   } else {
+    // A trial: ok resets the layer's run of failures, a failure extends it.
     DofVector arm_near;
     draw_arm_near(arm, p.rho, arm_near);
     PmdVector glove;
@@ -356,6 +360,7 @@ Status PmdPlanner<MaxNodes, MaxEdges>::layer_unit(PlanResult& result) noexcept {
     } else {
       layer_arm_blocked_ = false;
     }
+    layer_failed_run_ = ok ? 0 : layer_failed_run_ + 1;
   }
   if (ok) {
     if (map_.add_node(x, layer_k_, j_) != Status::Ok) return Status::CapacityExhausted;
@@ -363,7 +368,11 @@ Status PmdPlanner<MaxNodes, MaxEdges>::layer_unit(PlanResult& result) noexcept {
     ++rep.nodes_added;
     result.nodes_per_layer[static_cast<std::size_t>(layer_k_)] += 1;
     next_sample();
-  } else if (++layer_trial_ >= p.max_trials) {
+  } else if (++layer_trial_ >= p.max_trials ||
+             (p.layer_trial_budget > 0 && layer_failed_run_ >= p.layer_trial_budget)) {
+    // T trials for this hand of S, or the layer's trial budget is spent: once
+    // `layer_trial_budget` trials in a row have failed here, the layer's
+    // remaining hands of S get none (docs/PLANNER.md; 0 = the paper's T each).
     next_sample();
   }
   if (phase_ == Phase::Done) return Status::ArmPathBlocked;
