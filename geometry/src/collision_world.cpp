@@ -238,6 +238,20 @@ bool boxes_apart(const Vec3& lo_a, const Vec3& hi_a, const Vec3& lo_b, const Vec
   return lo_b.x() - hi_a.x() > gap || lo_a.x() - hi_b.x() > gap || lo_b.y() - hi_a.y() > gap ||
          lo_a.y() - hi_b.y() > gap || lo_b.z() - hi_a.z() > gap || lo_a.z() - hi_b.z() > gap;
 }
+// Are the lines through [p0, p1] and [q0, q1] farther apart than `dist`?
+// Their distance |r.n| / |n| (n = d1 x d2) bounds the segments' from below.
+// Only for lines at more than ~1e-3 rad (sin^2 > 1e-6): then n's rounding
+// is ~1e-13 of |n| and the bound is good to ~1e-13 m, far inside the
+// callers' 1e-9 m slack; nearly parallel or degenerate segments say false.
+bool lines_apart(const Vec3& p0, const Vec3& p1, const Vec3& q0, const Vec3& q1, double dist) noexcept {
+  const Vec3 d1 = p1 - p0;
+  const Vec3 d2 = q1 - q0;
+  const Vec3 n = d1.cross(d2);
+  const double nn = n.squaredNorm();
+  if (!(nn > 1e-6 * d1.squaredNorm() * d2.squaredNorm())) return false;
+  const double rn = (p0 - q0).dot(n);
+  return rn * rn > dist * dist * nn;
+}
 }  // namespace
 
 bool CollisionWorld::narrow_intersect(const PlacedShape& a, const Vec3& centre_a, const PlacedShape& b,
@@ -288,6 +302,13 @@ bool CollisionWorld::pair_free(int a, int b, AxisHint* hint) noexcept {
     return true;
   }
   const double reach = sa.bound_radius + sb.bound_radius + pad;
+  // Fast path: the capsules' lines apart by more than the reach plus 1e-9 m
+  // (far above rounding, see lines_apart) means the segments are too.
+  if (fast_paths && lines_apart(bound_w0_[ia], bound_w1_[ia], bound_w0_[ib], bound_w1_[ib], reach + 1e-9)) {
+    ++stats.bound_rejects;
+    ++stats.line_rejects;
+    return true;
+  }
   if (segment_segment_distance_sq(bound_w0_[ia], bound_w1_[ia], bound_w0_[ib], bound_w1_[ib]) > reach * reach) {
     ++stats.bound_rejects;
     return true;

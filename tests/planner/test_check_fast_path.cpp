@@ -69,7 +69,8 @@ void compare(CollisionWorld& fast, CollisionWorld& ref, const DofVector& q, Tall
 }  // namespace
 
 TEST_CASE("fast and reference collision checks agree on random configurations of both paper scenes") {
-  for (const char* name : {"iros09-scenario1", "iros09-scenario2"}) {
+  // And on the 32-obstacle clutter scene (many scene contacts).
+  for (const char* name : {"iros09-scenario1", "iros09-scenario2", "clutter-32-seed5"}) {
     CAPTURE(std::string(name));
     const io::ScenarioFile s = scenario(name);
     auto fast = std::make_unique<CollisionWorld>();
@@ -89,10 +90,16 @@ TEST_CASE("fast and reference collision checks agree on random configurations of
     for (int i = 0; i < n; ++i) compare(*fast, *ref, near_line(s, rng, 0.05), line);
     MESSAGE(std::string(name) << ": uniform free/self/scene " << uniform.free << "/" << uniform.self << "/" << uniform.scene
                  << ", near the line " << line.free << "/" << line.self << "/" << line.scene);
-    // The sweeps exercise every outcome.
+    // The sweeps exercise every outcome, and the fast paths the reference lacks.
     CHECK(uniform.self > 0);
     CHECK(line.free > 0);
     CHECK(line.scene > 0);
+    MESSAGE(std::string(name) << ": line rejects " << fast->stats.line_rejects << ", axis rejects "
+                              << fast->stats.axis_rejects);
+    CHECK(fast->stats.line_rejects > 0);
+    CHECK(fast->stats.axis_rejects > 0);
+    CHECK(ref->stats.line_rejects == 0);
+    CHECK(ref->stats.axis_rejects == 0);
   }
 }
 

@@ -25,6 +25,7 @@ struct CollisionStats {
   std::uint64_t uncertified = 0;      // libccd said "apart" without a separating direction to
                                       // prove it (counted as collision, see docs/COLLISION.md)
   std::uint64_t axis_rejects = 0;     // proven apart by separated_along() before the narrow phase
+  std::uint64_t line_rejects = 0;     // self pairs whose capsules' lines are apart (before the segments)
 };
 
 // A shape placed in the world: `pose` is the world pose of the shape's own
