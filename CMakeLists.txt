@@ -20,6 +20,14 @@ option(HANDPLAN_BUILD_TOOLS "Build the host tools (CLI, fitting tools, benchmark
 option(HANDPLAN_BUILD_BENCHMARKS "Build Google Benchmark micro-benchmarks" ${_hp_host_default})
 option(HANDPLAN_WERROR "Treat warnings in project code as errors" OFF)
 option(HANDPLAN_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+# The developer's programs (tools/fit, tools/dev, the scene makers in
+# tools/scenes) are run by hand on the host and by no test: cross and
+# sanitizer builds leave them out (a third of the build's CPU time).
+set(_hp_dev_default ${_hp_host_default})
+if(HANDPLAN_SANITIZE)
+  set(_hp_dev_default OFF)
+endif()
+option(HANDPLAN_BUILD_DEV_TOOLS "Build the fitting, scene-making and survey programs" ${_hp_dev_default})
 set(HANDPLAN_SHARED_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared" CACHE PATH
     "Read-only reference data (paper, Kautham meshes); tests that need it skip without it")
 

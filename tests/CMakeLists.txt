@@ -24,6 +24,10 @@ function(handplan_test_suite area)
   endif()
   set(_t handplan_tests_${area})
   add_executable(${_t} ${_srcs})
+  # Unity batches: every test file parses doctest, Eigen and the planner
+  # templates and optimizes the same instantiations again; batching them cuts
+  # the suites' build time (CI builds them four times: host, ASan, two targets).
+  set_target_properties(${_t} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 4)
   # --whole-archive: the allocation counter's replacements of malloc/new must
   # be linked even though nothing references them by name.
   target_link_libraries(${_t} PRIVATE

@@ -32,23 +32,17 @@ target_link_libraries(handplan-controller PRIVATE handplan_sil_rig CLI11::CLI11)
 target_compile_definitions(handplan-controller PRIVATE HANDPLAN_CONTROLLER_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
 handplan_strict_warnings(handplan-controller)
 
-# One executable per file in tools/fit/ (fitting tools).
-file(GLOB _fit_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fit/*.cpp)
-foreach(_src ${_fit_srcs})
-  get_filename_component(_name ${_src} NAME_WE)
-  add_executable(${_name} ${_src})
-  target_link_libraries(${_name} PRIVATE handplan_io CLI11::CLI11)
-  handplan_strict_warnings(${_name})
-endforeach()
-
-# Developer tools: one executable per file in tools/dev/.
-file(GLOB _dev_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/dev/*.cpp)
-foreach(_src ${_dev_srcs})
-  get_filename_component(_name ${_src} NAME_WE)
-  add_executable(${_name} ${_src})
-  target_link_libraries(${_name} PRIVATE handplan_io CLI11::CLI11)
-  handplan_strict_warnings(${_name})
-endforeach()
+# One executable per file in tools/fit/ (fitting tools) and tools/dev/
+# (developer's surveys and probes): HANDPLAN_BUILD_DEV_TOOLS.
+if(HANDPLAN_BUILD_DEV_TOOLS)
+  file(GLOB _dev_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fit/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/dev/*.cpp)
+  foreach(_src ${_dev_srcs})
+    get_filename_component(_name ${_src} NAME_WE)
+    add_executable(${_name} ${_src})
+    target_link_libraries(${_name} PRIVATE handplan_io CLI11::CLI11)
+    handplan_strict_warnings(${_name})
+  endforeach()
+endif()
 
 # Micro-benchmarks (Google Benchmark): one executable per file in tools/bench/.
 if(HANDPLAN_BUILD_BENCHMARKS)

@@ -22,8 +22,8 @@
 # with the host's (reported, not a failure).
 # Environment:
 #   HANDPLAN_CROSS_JOBS         build and ctest jobs (default: nproc)
-#   HANDPLAN_CROSS_SWEEP_COUNT  HANDPLAN_SWEEP_COUNT for the emulated suites (default 10,
-#                               as the sanitizer build: qemu-user is several times slower)
+#   HANDPLAN_CROSS_SWEEP_COUNT  HANDPLAN_SWEEP_COUNT for the emulated suites (default 3:
+#                               qemu-user runs the suites 30-60 times slower than the host)
 #   HANDPLAN_HOST_BUILD         the host build holding the handplan CLI and tools/cross
 #                               (default: build; configured and built as needed, only
 #                               the targets used here)
@@ -31,7 +31,7 @@ set -euo pipefail
 root=$(cd "$(dirname "$0")/../.." && pwd)
 cd "$root"
 jobs=${HANDPLAN_CROSS_JOBS:-$(nproc)}
-sweep=${HANDPLAN_CROSS_SWEEP_COUNT:-10}
+sweep=${HANDPLAN_CROSS_SWEEP_COUNT:-3}
 host_build=${HANDPLAN_HOST_BUILD:-build}
 case "$host_build" in /*) ;; *) host_build=$root/$host_build ;; esac
 
