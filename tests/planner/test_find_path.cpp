@@ -104,14 +104,14 @@ TEST_CASE("scenario 2 fails at j = 1 and is solved at j = 2 (both edge modes, se
   }
 }
 
-TEST_CASE("the layer trial budget (not the paper's): 0 restores the paper's T trials per hand of S") {
+TEST_CASE("the layer trial budget (not the paper's, opt-in): 100 against the paper's T trials per hand of S (0)") {
   // docs/PLANNER.md: once layer_trial_budget trials in a row have failed at a
-  // layer, its remaining hands of S get no trials there.
+  // layer, its remaining hands of S get no trials there. Off by default.
   const int runs = test::sweep_count(100);
   const io::ScenarioFile s1 = io::load_scenario(scenario_path("iros09-scenario1"));
   const io::ScenarioFile s2 = io::load_scenario(scenario_path("iros09-scenario2"));
-  REQUIRE(s1.params.layer_trial_budget == 100);
-  REQUIRE(s2.params.layer_trial_budget == 100);
+  REQUIRE(s1.params.layer_trial_budget == 0);
+  REQUIRE(s2.params.layer_trial_budget == 0);
   auto planner = std::make_unique<PmdPlanner<>>();
   auto paper = std::make_unique<PlanResult>();
   auto budget = std::make_unique<PlanResult>();
@@ -126,6 +126,7 @@ TEST_CASE("the layer trial budget (not the paper's): 0 restores the paper's T tr
     int same = 0;
     for (int seed = 1; seed <= runs; ++seed) {
       PlanRequest req = request_for(s1, static_cast<std::uint64_t>(seed) + test::sweep_seed(0), EdgeMode::Lazy);
+      req.params.layer_trial_budget = 100;
       planner->plan(req, *budget);
       req.params.layer_trial_budget = 0;
       planner->plan(req, *paper);
@@ -139,23 +140,24 @@ TEST_CASE("the layer trial budget (not the paper's): 0 restores the paper's T tr
     MESSAGE("scenario 1: " << same << "/" << runs << " plans equal with and without the budget");
     CHECK(same == runs);
   }
-  SUBCASE("scenario 2: fewer trials at the blocked layers of j = 1, the same j facts with the paper's behaviour") {
+  SUBCASE("scenario 2: fewer trials at the blocked layers of j = 1 with the budget, the same j facts") {
     REQUIRE(planner->init(s2.robot.get(), s2.scene.get()) == Status::Ok);
-    int fewer = 0, paper_at_j2 = 0, paper_at_j1 = 0;
+    int fewer = 0, budget_at_j2 = 0, budget_at_j1 = 0;
     for (int seed = 1; seed <= runs; ++seed) {
       PlanRequest req = request_for(s2, static_cast<std::uint64_t>(seed) + test::sweep_seed(0), EdgeMode::Lazy);
+      req.params.layer_trial_budget = 100;
       planner->plan(req, *budget);
       req.params.layer_trial_budget = 0;
       planner->plan(req, *paper);
       fewer += budget->per_dim[0].samples < paper->per_dim[0].samples ? 1 : 0;
-      paper_at_j1 += paper->solved && paper->dimension == 1 ? 1 : 0;
-      paper_at_j2 += paper->solved && paper->dimension == 2 ? 1 : 0;
+      budget_at_j1 += budget->solved && budget->dimension == 1 ? 1 : 0;
+      budget_at_j2 += budget->solved && budget->dimension == 2 ? 1 : 0;
     }
-    MESSAGE("scenario 2: j = 1 cheaper with the budget in " << fewer << "/" << runs << "; paper behaviour: "
-                                                           << paper_at_j2 << "/" << runs << " at j = 2");
+    MESSAGE("scenario 2: j = 1 cheaper with the budget in " << fewer << "/" << runs << "; with the budget "
+                                                           << budget_at_j2 << "/" << runs << " at j = 2");
     CHECK(fewer == runs);
-    CHECK(paper_at_j1 == 0);
-    CHECK(paper_at_j2 >= static_cast<int>(std::ceil(0.99 * runs)));
+    CHECK(budget_at_j1 == 0);
+    CHECK(budget_at_j2 >= static_cast<int>(std::ceil(0.99 * runs)));
   }
 }
 
