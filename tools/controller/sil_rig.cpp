@@ -7,43 +7,9 @@
 
 namespace handplan::controller {
 
-std::vector<handplan_obstacle> obstacles_from_scene(const Scene& scene, ObstacleStorage& storage) {
-  storage.names.clear();
-  storage.vertices.clear();
-  storage.names.reserve(static_cast<std::size_t>(scene.count));
-  storage.vertices.reserve(static_cast<std::size_t>(scene.count));
+std::vector<handplan_obstacle> obstacles_from_scene(const Scene& scene) {
   std::vector<handplan_obstacle> out;
-  for (int i = 0; i < scene.count; ++i) {
-    const Obstacle& o = scene.obstacles[static_cast<std::size_t>(i)];
-    const Shape& s = o.shape;
-    handplan_obstacle c{};
-    storage.names.emplace_back(o.name.c_str());
-    storage.vertices.emplace_back();
-    c.name = storage.names.back().c_str();
-    switch (s.type) {
-      case ShapeType::Sphere: c.type = HANDPLAN_SHAPE_SPHERE; break;
-      case ShapeType::Capsule: c.type = HANDPLAN_SHAPE_CAPSULE; break;
-      case ShapeType::Cylinder: c.type = HANDPLAN_SHAPE_CYLINDER; break;
-      case ShapeType::Box: c.type = HANDPLAN_SHAPE_BOX; break;
-      case ShapeType::Convex: c.type = HANDPLAN_SHAPE_CONVEX; break;
-    }
-    c.radius = s.radius;
-    c.half_length = s.half_length;
-    for (int k = 0; k < 3; ++k) c.half_extents[k] = s.half_extents[k];
-    if (s.type == ShapeType::Convex) {
-      std::vector<double>& v = storage.vertices.back();
-      for (int j = 0; j < s.vertex_count; ++j) {
-        for (int k = 0; k < 3; ++k) v.push_back(s.vertices[static_cast<std::size_t>(j)][k]);
-      }
-      c.vertices = v.data();
-      c.vertex_count = s.vertex_count;
-    }
-    for (int r = 0; r < 3; ++r) {
-      c.position[r] = s.local.t[r];
-      for (int k = 0; k < 3; ++k) c.rotation[3 * r + k] = s.local.R(r, k);
-    }
-    out.push_back(c);
-  }
+  for (int i = 0; i < scene.count; ++i) out.push_back(firmware::obstacle_view(scene.obstacles[static_cast<std::size_t>(i)]));
   return out;
 }
 
@@ -72,7 +38,7 @@ SilRig::SilRig(const RigOptions& options) : scenario_(io::load_scenario(options.
   const Status st = mock_->init(mc, &robot, scenario_.scene.get(), start_.data(), robot.dof_count);
   if (st != Status::Ok) throw std::runtime_error(std::string("mock init: ") + status_name(st));
   hal_.devices = mock_->robot_hal();
-  obstacles_ = obstacles_from_scene(*scenario_.scene, storage_);
+  obstacles_ = obstacles_from_scene(*scenario_.scene);
 }
 
 handplan_config SilRig::config() const {

@@ -26,13 +26,9 @@ struct RigOptions {
   int contact_check_every = 1;   // the mock checks the executed state every n steps (0: never)
 };
 
-// The scene as the firmware API takes it. Names and convex vertices live in
-// `storage` (which must outlive the result's use).
-struct ObstacleStorage {
-  std::vector<std::string> names;
-  std::vector<std::vector<double>> vertices;
-};
-std::vector<handplan_obstacle> obstacles_from_scene(const Scene& scene, ObstacleStorage& storage);
+// The scene as the firmware API takes it; the result points into `scene`
+// (names, convex vertices), which must outlive its use.
+std::vector<handplan_obstacle> obstacles_from_scene(const Scene& scene);
 
 class SilRig {
  public:
@@ -68,7 +64,6 @@ class SilRig {
   std::unique_ptr<handplan_robot> robot_;
   std::unique_ptr<sim::MockRobot> mock_;
   handplan_hal hal_{};
-  ObstacleStorage storage_;
   std::vector<handplan_obstacle> obstacles_;
 };
 

@@ -27,35 +27,9 @@ handplan_hal g_hal;
 handplan_obstacle g_obstacles[kMaxObstacles];
 double g_path[kImagePathWaypoints * kMaxDofs];
 
-// The scene in the C API's terms (names, shapes, poses; the C API copies it).
+// The scene in the C API's terms (the C API copies it).
 int to_obstacles(const Scene& scene) noexcept {
-  for (int i = 0; i < scene.count; ++i) {
-    const Obstacle& o = scene.obstacles[static_cast<std::size_t>(i)];
-    const Shape& s = o.shape;
-    handplan_obstacle& c = g_obstacles[i];
-    c = handplan_obstacle{};
-    c.name = o.name.c_str();
-    switch (s.type) {
-      case ShapeType::Sphere: c.type = HANDPLAN_SHAPE_SPHERE; break;
-      case ShapeType::Capsule: c.type = HANDPLAN_SHAPE_CAPSULE; break;
-      case ShapeType::Cylinder: c.type = HANDPLAN_SHAPE_CYLINDER; break;
-      case ShapeType::Box: c.type = HANDPLAN_SHAPE_BOX; break;
-      case ShapeType::Convex: c.type = HANDPLAN_SHAPE_CONVEX; break;
-    }
-    c.radius = s.radius;
-    c.half_length = s.half_length;
-    for (int k = 0; k < 3; ++k) c.half_extents[k] = s.half_extents[k];
-    if (s.type == ShapeType::Convex) {
-      // Vec3 is three packed doubles: the vertex array already is the C API's x, y, z list.
-      static_assert(sizeof(Vec3) == 3 * sizeof(double), "Vec3 is three packed doubles");
-      c.vertices = s.vertices[0].data();
-      c.vertex_count = s.vertex_count;
-    }
-    for (int r = 0; r < 3; ++r) {
-      c.position[r] = s.local.t[r];
-      for (int k = 0; k < 3; ++k) c.rotation[3 * r + k] = s.local.R(r, k);
-    }
-  }
+  for (int i = 0; i < scene.count; ++i) g_obstacles[i] = firmware::obstacle_view(scene.obstacles[static_cast<std::size_t>(i)]);
   return scene.count;
 }
 
