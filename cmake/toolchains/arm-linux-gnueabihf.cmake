@@ -7,3 +7,9 @@ set(CMAKE_SYSTEM_PROCESSOR arm)
 set(HANDPLAN_CROSS_TRIPLE arm-linux-gnueabihf)
 set(HANDPLAN_CROSS_QEMU qemu-arm)
 include(${CMAKE_CURRENT_LIST_DIR}/linux-cross-common.cmake)
+# 64-bit file offsets and inode numbers: without them glibc's 32-bit readdir()
+# fails with EOVERFLOW on file systems with large inode numbers (seen under
+# qemu-arm on this machine's overlay file system: the scene tests' directory
+# listing came back empty).
+string(APPEND CMAKE_C_FLAGS_INIT " -D_FILE_OFFSET_BITS=64")
+string(APPEND CMAKE_CXX_FLAGS_INIT " -D_FILE_OFFSET_BITS=64")

@@ -729,7 +729,9 @@ TEST_CASE("reference self-check: hull distances and cell radii") {
 }
 
 TEST_CASE("random poses of every shape-type pair agree with the sampling reference") {
-  const int per_pair = handplan::test::sweep_count(120);
+  // At least 10 per pair: the check below that each pair type saw both
+  // answers needs a sample (with 3 some pairs see only one).
+  const int per_pair = std::max(10, handplan::test::sweep_count(120));
   Rng rng(handplan::test::sweep_seed(1));
   Tally total;
   for (ShapeType ta : kTypes) {

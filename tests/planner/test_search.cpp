@@ -1,5 +1,6 @@
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <memory>
@@ -211,7 +212,7 @@ TEST_CASE("search edge cases: start == goal, bad ids, a path buffer too small") 
 }
 
 TEST_CASE("lazy A* finds the shortest path over the truly valid edges") {
-  const int cases = test::sweep_count(60);
+  const int cases = std::max(10, test::sweep_count(60));  // >= 10: the re-search must happen (with 3 it may not)
   Rng rng(test::sweep_seed(24));
   auto map = std::make_unique<TestMap>();
   auto search = std::make_unique<TestSearch>();

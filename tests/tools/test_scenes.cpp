@@ -8,6 +8,8 @@
 #include <dirent.h>
 
 #include <algorithm>
+#include <cerrno>
+#include <cstring>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -29,11 +31,14 @@ std::vector<std::string> scenario_files() {
   std::vector<std::string> out;
   DIR* dir = opendir(scenario_dir().c_str());
   REQUIRE(dir != nullptr);
+  errno = 0;  // readdir() returns null at the end and on an error; only errno tells them apart
   while (const dirent* e = readdir(dir)) {
     const std::string n = e->d_name;
     if (n.size() > 5 && n.compare(n.size() - 5, 5, ".json") == 0) out.push_back(scenario_dir() + "/" + n);
   }
+  const int error = errno;
   closedir(dir);
+  REQUIRE_MESSAGE(error == 0, "readdir(" << scenario_dir() << "): " << std::string(std::strerror(error)));
   std::sort(out.begin(), out.end());
   return out;
 }
