@@ -48,7 +48,7 @@ fi
 if [ "${HANDPLAN_SKIP_CROSS:-0}" != "1" ]; then
   echo "== cross builds: aarch64 + armhf suites under qemu-user, Cortex-M7 image on mps2-an500"
   # The emulated suites run reduced seeded sweeps, 3 cases or seeds per sweep
-  # (qemu-user runs them 30-60 times slower than the host); the firmware step
+  # (qemu-user runs the planner ~57 times slower than the host); the firmware step
   # reuses the release build's host tools.
   HANDPLAN_HOST_BUILD=build HANDPLAN_CROSS_JOBS="$jobs" \
     HANDPLAN_CROSS_SWEEP_COUNT=${HANDPLAN_CROSS_SWEEP_COUNT:-3} \

@@ -23,7 +23,7 @@
 # Environment:
 #   HANDPLAN_CROSS_JOBS         build and ctest jobs (default: nproc)
 #   HANDPLAN_CROSS_SWEEP_COUNT  HANDPLAN_SWEEP_COUNT for the emulated suites (default 3:
-#                               qemu-user runs the suites 30-60 times slower than the host)
+#                               qemu-user runs the planner ~57 times slower than the host, docs/CROSS.md)
 #   HANDPLAN_HOST_BUILD         the host build holding the handplan CLI and tools/cross
 #                               (default: build; configured and built as needed, only
 #                               the targets used here)
