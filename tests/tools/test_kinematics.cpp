@@ -11,6 +11,7 @@
 #include "alloc_counter.hpp"
 #include "handplan/geometry/kinematics.hpp"
 #include "handplan/planner/rng.hpp"
+#include "homogeneous.hpp"
 #include "robot_io.hpp"
 #include "test_support.hpp"
 
@@ -18,37 +19,13 @@ using namespace handplan;
 
 namespace {
 
-using M4 = Eigen::Matrix4d;
+using test::M4;
+using test::axis_angle_m4;
+using test::rad;
+using test::rot_x;
+using test::rot_z;
+using test::trans;
 
-double rad(double deg) { return deg * M_PI / 180.0; }
-
-M4 rot_x(double a) {
-  M4 m = M4::Identity();
-  m(1, 1) = std::cos(a); m(1, 2) = -std::sin(a);
-  m(2, 1) = std::sin(a); m(2, 2) = std::cos(a);
-  return m;
-}
-M4 rot_z(double a) {
-  M4 m = M4::Identity();
-  m(0, 0) = std::cos(a); m(0, 1) = -std::sin(a);
-  m(1, 0) = std::sin(a); m(1, 1) = std::cos(a);
-  return m;
-}
-M4 trans(double x, double y, double z) {
-  M4 m = M4::Identity();
-  m(0, 3) = x; m(1, 3) = y; m(2, 3) = z;
-  return m;
-}
-// Rodrigues, written out.
-M4 axis_angle_m4(double wx, double wy, double wz, double deg) {
-  const double n = std::sqrt(wx * wx + wy * wy + wz * wz);
-  const double x = wx / n, y = wy / n, z = wz / n, c = std::cos(rad(deg)), s = std::sin(rad(deg)), C = 1 - c;
-  M4 m = M4::Identity();
-  m(0, 0) = c + x * x * C;     m(0, 1) = x * y * C - z * s; m(0, 2) = x * z * C + y * s;
-  m(1, 0) = y * x * C + z * s; m(1, 1) = c + y * y * C;     m(1, 2) = y * z * C - x * s;
-  m(2, 0) = z * x * C - y * s; m(2, 1) = z * y * C + x * s; m(2, 2) = c + z * z * C;
-  return m;
-}
 // Kautham's modified DH step (lengths mm, angles deg), q in Kautham's convention.
 M4 dh(double alpha, double a, double theta, double d, double q) {
   return rot_x(rad(alpha)) * trans(a, 0, 0) * rot_z(rad(theta + q)) * trans(0, 0, d);
