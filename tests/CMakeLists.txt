@@ -5,7 +5,7 @@ include(doctest)
 # Test support: doctest main (with sweep count/seed options) and the allocation
 # counter (replaces operator new/delete and malloc & co. in normal builds; uses
 # the sanitizer allocator hooks under ASan).
-add_library(handplan_test_support STATIC support/test_main.cpp support/alloc_counter.cpp)
+add_library(handplan_test_support STATIC support/test_main.cpp support/alloc_counter.cpp support/command.cpp)
 target_include_directories(handplan_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
 target_link_libraries(handplan_test_support PUBLIC doctest::doctest handplan::config)
 target_compile_definitions(handplan_test_support PUBLIC

@@ -33,6 +33,7 @@
 #include "handplan/planner/prm_planner.hpp"
 #include "handplan/planner/rrt_connect.hpp"
 #include "robot_io.hpp"
+#include "command.hpp"
 #include "test_support.hpp"
 
 using namespace handplan;
@@ -52,11 +53,9 @@ const RobotModel& test_robot() {
     std::ifstream in(robots / "sah_arm3.json");
     nlohmann::json j = nlohmann::json::parse(in);
     j.erase("hand_geometry");
-    const fs::path dir = fs::temp_directory_path() / "handplan_test_baselines";
-    fs::create_directories(dir);
-    const fs::path copy = dir / "sah_arm3.json";
+    const std::string copy = test::scratch_path("sah_arm3.json");
     std::ofstream(copy) << j.dump(1);
-    return io::load_robot(copy.string());
+    return io::load_robot(copy);
   }();
   return *robot;
 }

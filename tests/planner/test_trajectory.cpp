@@ -3,7 +3,6 @@
 // positions), every waypoint passed exactly, every sample on its segment,
 // controlled stops, bad input, no allocation, collision-free samples.
 #include <doctest/doctest.h>
-#include <unistd.h>
 
 #include <nlohmann/json.hpp>
 
@@ -21,6 +20,7 @@
 #include "handplan/planner/trajectory.hpp"
 #include "limits_io.hpp"
 #include "robot_io.hpp"
+#include "command.hpp"
 #include "test_support.hpp"
 
 using namespace handplan;
@@ -49,14 +49,12 @@ std::unique_ptr<RobotModel> load_robot() {
     in >> j;
   }
   j.erase("hand_geometry");
-  const auto dir = std::filesystem::temp_directory_path() / ("handplan_traj_" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
-  const auto copy = dir / "sah_arm3.json";
+  const std::string copy = test::scratch_path("sah_arm3.json");
   {
     std::ofstream out(copy);
     out << j.dump(2);
   }
-  return io::load_robot(copy.string());
+  return io::load_robot(copy);
 }
 
 MotionLimits robot_limits(const RobotModel& robot) {

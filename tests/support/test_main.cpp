@@ -7,6 +7,7 @@
 #include <sys/stat.h>
 #include <vector>
 
+#include "command.hpp"
 #include "test_support.hpp"
 
 namespace {
@@ -64,5 +65,7 @@ int main(int argc, char** argv) {
   }
   doctest::Context context;
   context.applyCommandLine(static_cast<int>(rest.size()), rest.data());
-  return context.run();
+  const int result = context.run();
+  if (result == 0) handplan::test::remove_scratch();
+  return result;
 }

@@ -2,45 +2,24 @@
 // name the problem, JSON on stdout only, validate accepting plan's own output.
 #include <doctest/doctest.h>
 
-#include <array>
-#include <cstdio>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <string>
-#include <sys/wait.h>
 
+#include "command.hpp"
 #include "test_support.hpp"
 
 namespace test = handplan::test;
 namespace {
 
-struct Run {
-  int code = -1;
-  std::string out;  // stdout
-  std::string err;  // stderr
-};
+using Run = test::CommandResult;
 
-Run run(const std::string& args) {
-  const std::string err_file = test::binary_dir() + "/cli_test_stderr.txt";
-  const std::string cmd = std::string(HANDPLAN_CLI) + " " + args + " 2>" + err_file;
-  Run r;
-  FILE* p = popen(cmd.c_str(), "r");
-  REQUIRE(p != nullptr);
-  std::array<char, 4096> buf{};
-  std::size_t n = 0;
-  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), n);
-  const int status = pclose(p);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  std::ifstream e(err_file);
-  std::string line;
-  while (std::getline(e, line)) r.err += line + "\n";
-  return r;
-}
+Run run(const std::string& args) { return test::run_command(std::string(HANDPLAN_CLI) + " " + args); }
 
 std::string scenario(const char* name) { return test::source_dir() + "/config/scenarios/" + name + ".json"; }
 
 std::string write_temp(const std::string& name, const nlohmann::json& j) {
-  const std::string path = test::binary_dir() + "/" + name;
+  const std::string path = test::scratch_path(name);
   std::ofstream(path) << j.dump(2);
   return path;
 }
@@ -55,7 +34,7 @@ nlohmann::json load(const std::string& path) {
 TEST_CASE("handplan check: both paper scenarios have free start and goal") {
   for (const char* name : {"iros09-scenario1", "iros09-scenario2"}) {
     const Run r = run("check " + scenario(name) + " --json");
-    CHECK(r.code == 0);
+    CHECK(r.exit_code == 0);
     const auto j = nlohmann::json::parse(r.out);
     CHECK(j["start"]["free"] == true);
     CHECK(j["goal"]["free"] == true);
@@ -64,31 +43,31 @@ TEST_CASE("handplan check: both paper scenarios have free start and goal") {
 
 TEST_CASE("handplan check: malformed files exit 2 naming the problem") {
   SUBCASE("not JSON") {
-    const std::string path = test::binary_dir() + "/broken.json";
+    const std::string path = test::scratch_path("broken.json");
     std::ofstream(path) << "{ \"format\": ";
     const Run r = run("check " + path);
-    CHECK(r.code == 2);
+    CHECK(r.exit_code == 2);
     CHECK(r.err.find("not valid JSON") != std::string::npos);
   }
   SUBCASE("an unknown key") {
     auto j = load(scenario("iros09-scenario1"));
     j["planner"]["delat"] = 0.04;
     const Run r = run("check " + write_temp("typo.json", j));
-    CHECK(r.code == 2);
+    CHECK(r.exit_code == 2);
     CHECK(r.err.find("planner.delat") != std::string::npos);
   }
   SUBCASE("a wrong size") {
     auto j = load(scenario("iros09-scenario1"));
     j["start"]["hand"].erase(0);
     const Run r = run("check " + write_temp("size.json", j));
-    CHECK(r.code == 2);
+    CHECK(r.exit_code == 2);
     CHECK(r.err.find("start.hand") != std::string::npos);
   }
   SUBCASE("a bad obstacle type") {
     auto j = load(scenario("iros09-scenario1"));
     j["obstacles"][1]["type"] = "cone";
     const Run r = run("check " + write_temp("cone.json", j));
-    CHECK(r.code == 2);
+    CHECK(r.exit_code == 2);
     CHECK(r.err.find("obstacles[1].type") != std::string::npos);
   }
 }
@@ -97,14 +76,14 @@ TEST_CASE("handplan check: a start in collision exits 1 naming the pair") {
   auto j = load(scenario("iros09-scenario1"));
   j["start"]["arm"] = {0, 0, -90};  // the hand on the table
   const Run r = run("check " + write_temp("hit.json", j));
-  CHECK(r.code == 1);
+  CHECK(r.exit_code == 1);
   CHECK(r.out.find("floor") != std::string::npos);
 }
 
 TEST_CASE("handplan plan: the result contract, and validate accepts it") {
-  const std::string out = test::binary_dir() + "/plan_result.json";
+  const std::string out = test::scratch_path("plan_result.json");
   const Run r = run("plan " + scenario("iros09-scenario1") + " --json --seed 3 --out " + out);
-  REQUIRE(r.code == 0);
+  REQUIRE(r.exit_code == 0);
   const auto j = nlohmann::json::parse(r.out);  // stdout holds only the JSON
   for (const char* key : {"solved", "status", "dimension", "nodes", "edges", "collision_checks", "time_us",
                           "path_length", "path"}) {
@@ -118,12 +97,12 @@ TEST_CASE("handplan plan: the result contract, and validate accepts it") {
   CHECK(j["path"].front()["hand"] == s["start"]["hand"]);
   CHECK(j["path"].back()["arm"] == s["goal"]["arm"]);
   CHECK(j["path"].back()["hand"] == s["goal"]["hand"]);
-  CHECK(run("validate " + scenario("iros09-scenario1") + " " + out).code == 0);
+  CHECK(run("validate " + scenario("iros09-scenario1") + " " + out).exit_code == 0);
   // A path through the obstacles is rejected, naming the segment.
   auto bad = j;
   bad["path"] = {j["path"].front(), j["path"].back()};
   const Run v = run("validate " + scenario("iros09-scenario1") + " " + write_temp("direct.json", bad));
-  CHECK(v.code == 1);
+  CHECK(v.exit_code == 1);
   CHECK(v.err.find("segment 0") != std::string::npos);
 }
 
@@ -132,32 +111,32 @@ TEST_CASE("handplan plan: bad queries exit 2 naming the status, a small roadmap 
   SUBCASE("out of range") {
     j["goal"]["hand"][5] = 80.0;
     const Run r = run("plan " + write_temp("range.json", j));
-    CHECK(r.code == 2);
+    CHECK(r.exit_code == 2);
     CHECK(r.err.find("index_proximal") != std::string::npos);
   }
   SUBCASE("outside the PMD map") {
     j["start"]["hand"][7] = 5.0;  // middle abduction off its centre
     const Run r = run("plan " + write_temp("map.json", j));
-    CHECK(r.code == 2);
+    CHECK(r.exit_code == 2);
     CHECK(r.err.find("middle_abduction") != std::string::npos);
   }
   SUBCASE("start in collision") {
     j["start"]["arm"] = {0, 0, -90};
     const Run r = run("plan " + write_temp("hit2.json", j));
-    CHECK(r.code == 2);
+    CHECK(r.exit_code == 2);
     CHECK(r.err.find("start_in_collision") != std::string::npos);
   }
   SUBCASE("max_nodes") {
     j["planner"]["max_nodes"] = 20;
     const Run r = run("plan " + write_temp("small.json", j) + " --json");
-    CHECK(r.code == 3);
+    CHECK(r.exit_code == 3);
     CHECK(nlohmann::json::parse(r.out)["status"] == "capacity_exhausted");
   }
 }
 
 TEST_CASE("handplan bench --json: one row per scenario and planner with the contract's keys") {
   const Run r = run("bench " + scenario("iros09-scenario1") + " --planners pmd,rrtc --runs 2 --json");
-  REQUIRE(r.code == 0);
+  REQUIRE(r.exit_code == 0);
   const auto rows = nlohmann::json::parse(r.out);
   REQUIRE(rows.size() == 2);
   for (const auto& row : rows) {

@@ -1,12 +1,10 @@
 // The limits loader: the real file, unit conversion, and errors that name
 // the file, the key and what was expected.
 #include <doctest/doctest.h>
-#include <unistd.h>
 
 #include <nlohmann/json.hpp>
 
 #include <cmath>
-#include <filesystem>
 #include <fstream>
 #include <functional>
 #include <limits>
@@ -15,17 +13,13 @@
 #include "handplan/planner/trajectory.hpp"
 #include "limits_io.hpp"
 #include "robot_io.hpp"
+#include "command.hpp"
 #include "test_support.hpp"
 
 using namespace handplan;
 
 namespace {
 
-std::filesystem::path temp_dir() {
-  const auto dir = std::filesystem::temp_directory_path() / ("handplan_limits_" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
-  return dir;
-}
 
 // The robot without its generated hand geometry (only the DOF matter here).
 std::unique_ptr<RobotModel> robot() {
@@ -35,9 +29,9 @@ std::unique_ptr<RobotModel> robot() {
     in >> j;
   }
   j.erase("hand_geometry");
-  const auto p = temp_dir() / "sah_arm3.json";
+  const std::string p = test::scratch_path("sah_arm3.json");
   std::ofstream(p) << j.dump();
-  return io::load_robot(p.string());
+  return io::load_robot(p);
 }
 
 const std::string kLimits = "/config/robots/sah_arm3_limits.json";
@@ -53,11 +47,11 @@ nlohmann::json real_file() {
 std::string error_of(const std::function<void(nlohmann::json&)>& edit, const RobotModel& r, std::string* path_out) {
   nlohmann::json j = real_file();
   edit(j);
-  const auto p = temp_dir() / "edited_limits.json";
+  const std::string p = test::scratch_path("edited_limits.json");
   std::ofstream(p) << j.dump(2);
-  *path_out = p.string();
+  *path_out = p;
   try {
-    io::load_limits(p.string(), r);
+    io::load_limits(p, r);
   } catch (const io::LoadError& e) {
     return e.what();
   }
@@ -134,5 +128,5 @@ TEST_CASE("limits: errors name the file, the key and the expectation") {
   // rad files are taken as they are.
   error_of([](nlohmann::json& j) { j["angle_unit"] = "rad"; }, *r, &path);
   CHECK(io::load_limits(path, *r).velocity[0] == 60.0);
-  CHECK_THROWS_AS(io::load_limits((temp_dir() / "absent.json").string(), *r), io::LoadError);
+  CHECK_THROWS_AS(io::load_limits(test::scratch_path("absent.json"), *r), io::LoadError);
 }

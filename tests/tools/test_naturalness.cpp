@@ -3,14 +3,12 @@
 // naturalness keys of `handplan bench --json`.
 #include <doctest/doctest.h>
 
-#include <array>
 #include <cmath>
-#include <cstdio>
 #include <nlohmann/json.hpp>
 #include <random>
 #include <string>
-#include <sys/wait.h>
 
+#include "command.hpp"
 #include "naturalness.hpp"
 #include "robot_io.hpp"
 #include "test_support.hpp"
@@ -104,18 +102,11 @@ TEST_CASE("naturalness of a path: dense samples, arc-length mean, maximum at the
 }
 
 TEST_CASE("handplan bench --json rows carry naturalness_mean and naturalness_max") {
-  const std::string cmd = std::string(HANDPLAN_CLI) + " bench " + test::source_dir() +
-                          "/config/scenarios/iros09-scenario1.json --planners pmd,rrtc --runs 2 --json 2>/dev/null";
-  FILE* p = popen(cmd.c_str(), "r");
-  REQUIRE(p != nullptr);
-  std::string out;
-  std::array<char, 4096> buf{};
-  std::size_t n = 0;
-  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) out.append(buf.data(), n);
-  const int status = pclose(p);
-  REQUIRE(WIFEXITED(status));
-  REQUIRE(WEXITSTATUS(status) == 0);
-  const auto rows = nlohmann::json::parse(out);
+  const test::CommandResult r = test::run_command(std::string(HANDPLAN_CLI) + " bench " + test::source_dir() +
+                                                  "/config/scenarios/iros09-scenario1.json --planners pmd,rrtc --runs 2 --json");
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  const auto rows = nlohmann::json::parse(r.out);
   REQUIRE(rows.size() == 2);
   for (const auto& row : rows) {
     CAPTURE(row.dump());

@@ -8,37 +8,21 @@
 
 #ifdef HANDPLAN_OMPL_BENCH
 
-#include <array>
-#include <cstdio>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <string>
-#include <sys/wait.h>
 #include <vector>
 
+#include "command.hpp"
 #include "test_support.hpp"
 
 namespace test = handplan::test;
 
 namespace {
 
-struct Run {
-  int code = -1;
-  std::string out;
-};
-
-Run run(const std::string& cmd) {
-  Run r;
-  FILE* p = popen((cmd + " 2>/dev/null").c_str(), "r");
-  REQUIRE(p != nullptr);
-  std::array<char, 4096> buf{};
-  std::size_t n = 0;
-  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), n);
-  const int status = pclose(p);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
+using Run = test::CommandResult;
+Run run(const std::string& cmd) { return test::run_command(cmd); }
 
 std::vector<std::string> lines_of(const std::string& path) {
   std::ifstream in(path);
@@ -54,19 +38,19 @@ bool starts_with(const std::string& s, const std::string& prefix) { return s.com
 
 TEST_CASE("handplan-ompl-bench --json: all 7 planners on scenario 1, bench's keys, exit 0, log and CSV") {
   const std::string scenario = test::source_dir() + "/config/scenarios/iros09-scenario1.json";
-  const std::string log = test::binary_dir() + "/ompl_bench_test.log";
-  const std::string csv = test::binary_dir() + "/ompl_bench_test.csv";
+  const std::string log = test::scratch_path("ompl_bench_test.log");
+  const std::string csv = test::scratch_path("ompl_bench_test.csv");
   std::remove(log.c_str());
   std::remove(csv.c_str());
   const Run r = run(std::string(HANDPLAN_OMPL_BENCH) + " " + scenario + " --runs 1 --time-limit 1 --json --log " +
                     log + " --csv " + csv);
-  REQUIRE(r.code == 0);
+  REQUIRE(r.exit_code == 0);
   const auto rows = nlohmann::json::parse(r.out);
   REQUIRE(rows.is_array());
 
   // The keys of `handplan bench --json`'s rows, from the command itself.
   const Run bench = run(std::string(HANDPLAN_CLI) + " bench " + scenario + " --planners pmd --runs 1 --json");
-  REQUIRE(bench.code == 0);
+  REQUIRE(bench.exit_code == 0);
   const auto bench_rows = nlohmann::json::parse(bench.out);
   REQUIRE(bench_rows.size() == 1);
   std::set<std::string> bench_keys;

@@ -20,6 +20,7 @@
 #include "homogeneous.hpp"
 #include "robot_io.hpp"
 #include "scenario_io.hpp"
+#include "command.hpp"
 #include "test_support.hpp"
 
 using namespace handplan;
@@ -281,7 +282,7 @@ TEST_CASE("robot planner defaults: sah_tx90's block is read, a scenario's block 
   nlohmann::json scen = nlohmann::json::parse(sin);
   scen["robot"] = test::source_dir() + "/config/robots/sah_tx90.json";
   scen.erase("planner");
-  const std::string plain = test::binary_dir() + "/tx90_no_planner.json";
+  const std::string plain = test::scratch_path("tx90_no_planner.json");
   std::ofstream(plain) << scen.dump(2);
   const io::ScenarioFile s0 = io::load_scenario(plain);
   CHECK(s0.params.delta == info.planner.delta);
@@ -289,7 +290,7 @@ TEST_CASE("robot planner defaults: sah_tx90's block is read, a scenario's block 
   CHECK(s0.params.n_per_dim == PlannerParams{}.n_per_dim);
   // ... and one with a block overrides what it names, keeping the rest.
   scen["planner"] = {{"delta", 0.02}, {"seed", 7}};
-  const std::string over = test::binary_dir() + "/tx90_delta.json";
+  const std::string over = test::scratch_path("tx90_delta.json");
   std::ofstream(over) << scen.dump(2);
   const io::ScenarioFile s1 = io::load_scenario(over);
   CHECK(s1.params.delta == 0.02);
@@ -308,13 +309,13 @@ TEST_CASE("robot planner defaults: sah_tx90's block is read, a scenario's block 
 TEST_CASE("robot planner defaults: a seed or an unknown key in a robot's planner block is an error naming it") {
   // A copy of sah_tx90 beside a copy of its geometry file (the robot names it relative to itself).
   std::ifstream gin(test::source_dir() + "/config/robots/sah_hand_geometry.json");
-  std::ofstream(test::binary_dir() + "/sah_hand_geometry.json") << gin.rdbuf();
+  std::ofstream(test::scratch_path("sah_hand_geometry.json")) << gin.rdbuf();
   std::ifstream in(test::source_dir() + "/config/robots/sah_tx90.json");
   const nlohmann::json robot_json = nlohmann::json::parse(in);
   for (const auto& [key, value] : {std::pair<std::string, nlohmann::json>{"seed", 3}, {"deltta", 0.01}}) {
     nlohmann::json j = robot_json;
     j["planner"][key] = value;
-    const std::string path = test::binary_dir() + "/tx90_bad_planner.json";
+    const std::string path = test::scratch_path("tx90_bad_planner.json");
     std::ofstream(path) << j.dump(2);
     std::string message;
     try {

@@ -5,12 +5,12 @@
 #include <doctest/doctest.h>
 
 #include <algorithm>
-#include <cstdlib>
 #include <fstream>
 #include <sstream>
 #include <string>
 #include <vector>
 
+#include "command.hpp"
 #include "scaling_study.hpp"
 #include "test_support.hpp"
 
@@ -43,13 +43,11 @@ int count_of(const std::string& text, const std::string& what) {
 
 #ifdef HANDPLAN_SCALING  // tests/CMakeLists.txt defines it
 TEST_CASE("handplan-scaling: CSV columns and rows, a well-formed SVG with one polyline per planner and arm per panel") {
-  const std::string dir = test::binary_dir() + "/scaling_test";
-  const std::string cmd = std::string(HANDPLAN_SCALING) + " --runs 1 --counts 1,3 --planners pmd,rrtc --max-checks 4000 --out " +
-                          dir + " > " + dir + ".stdout 2> " + dir + ".stderr";
-  REQUIRE(std::system(("mkdir -p " + dir).c_str()) == 0);
-  const int code = std::system(cmd.c_str());
-  INFO(slurp(dir + ".stderr"));
-  REQUIRE(code == 0);
+  const std::string dir = test::scratch_path("scaling_test");
+  const test::CommandResult run = test::run_command(std::string(HANDPLAN_SCALING) +
+                                                    " --runs 1 --counts 1,3 --planners pmd,rrtc --max-checks 4000 --out " + dir);
+  INFO(run.err);
+  REQUIRE(run.exit_code == 0);
 
   // scaling.csv: the header is the documented column list; 2 arms x 2 counts x 2 planners rows.
   std::ifstream csv(dir + "/scaling.csv");

@@ -19,6 +19,7 @@
 #include "clutter.hpp"
 #include "handplan/geometry/kinematics.hpp"
 #include "scene_checks.hpp"
+#include "command.hpp"
 #include "test_support.hpp"
 
 using namespace handplan;
@@ -163,7 +164,7 @@ TEST_CASE("make_clutter: items keep start and goal valid and the rigid sweep cle
     for (std::size_t i = 0; i < 4; ++i) CHECK(three.scenario["obstacles"][i] == six.scenario["obstacles"][i]);
     CHECK(six.draws >= 6);
 
-    const std::string path = test::binary_dir() + "/clutter_sweep.json";
+    const std::string path = test::scratch_path("clutter_sweep.json");
     std::ofstream(path) << six.scenario.dump(2);
     const io::ScenarioFile s = io::load_scenario(path);
     scenes::SceneProbe probe(s);
