@@ -435,8 +435,12 @@ bool CollisionWorld::scene_free(const FramePoses& poses, Contact* contact) noexc
 
 bool CollisionWorld::poses_free(const FramePoses& poses, bool check_hand_self, Contact* contact, bool in_ranges) noexcept {
   place_shapes(poses);
-  return (!check_hand_self || hand_self_placed(contact, in_ranges)) && arm_self_placed(contact, in_ranges) &&
-         scene_placed(contact);
+  // The scene first: it is the cheaper part (~10 k of ~30 k instructions on the
+  // paper's scenes) and the one that rejects most of the planner's trials. The
+  // order changes no verdict, only which contact a colliding check reports
+  // (docs/PLANNER.md, "Check order").
+  return scene_placed(contact) && arm_self_placed(contact, in_ranges) &&
+         (!check_hand_self || hand_self_placed(contact, in_ranges));
 }
 
 bool CollisionWorld::config_free(const DofVector& q, Contact* contact) noexcept {

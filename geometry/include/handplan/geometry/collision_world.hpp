@@ -57,7 +57,8 @@ class CollisionWorld {
   const RobotModel& robot() const noexcept { return *robot_; }
   const Scene& scene() const noexcept { return *scene_; }
 
-  // Everything: forward kinematics, then self and scene checks.
+  // Everything: forward kinematics, then the scene, the arm's self pairs and
+  // the hand's; the contact reported is the first found in that order.
   bool config_free(const DofVector& q, Contact* contact = nullptr) noexcept;
   // Everything on poses computed by forward_kinematics(); the hand's self pairs
   // only when check_hand_self (a caller that knows the verdict skips them).

@@ -57,9 +57,9 @@ struct RejectionStats {
   Contact most_frequent(ContactKind kind, std::int32_t* count) const noexcept;
 };
 
-// Validity of planning configurations: joint ranges, then self-collision of
-// the hand (optionally answered from a cache by the caller), the arm, and the
-// scene. Counts every check.
+// Validity of planning configurations: joint ranges, then the scene, the
+// arm's self-collision, and the hand's (optionally answered from a cache by
+// the caller). Counts every check.
 class ConfigChecker {
  public:
   Status init(const RobotModel* robot, const Scene* scene) noexcept;
