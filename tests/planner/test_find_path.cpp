@@ -240,6 +240,10 @@ TEST_CASE("a roadmap too small for the query gives capacity_exhausted") {
   PlanRequest req = request_for(s, 1, EdgeMode::Lazy);
   req.params.max_nodes = 20;
   CHECK(planner->plan(req, *result) == Status::CapacityExhausted);
+  // The cap is the query's: the same planner with the default (0) plans at full capacity.
+  req.params.max_nodes = 0;
+  CHECK(planner->plan(req, *result) == Status::Ok);
+  CHECK(result->solved);
   // The template capacity too, not only the run-time cap.
   auto tiny = std::make_unique<PmdPlanner<16, 64>>();
   REQUIRE(tiny->init(s.robot.get(), s.scene.get()) == Status::Ok);

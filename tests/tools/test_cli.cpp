@@ -134,6 +134,21 @@ TEST_CASE("handplan plan: bad queries exit 2 naming the status, a small roadmap 
   }
 }
 
+TEST_CASE("handplan bench: a full roadmap is a failed run in its row, every row printed, exit 3") {
+  auto j = load(scenario("iros09-scenario1"));
+  j["planner"]["max_nodes"] = 20;
+  const Run r = run("bench " + write_temp("bench_small.json", j) + " " + scenario("iros09-scenario1") +
+                    " --planners pmd --runs 2 --json");
+  CHECK(r.exit_code == 3);
+  CHECK(r.err.find("capacity_exhausted") != std::string::npos);
+  const auto rows = nlohmann::json::parse(r.out);
+  REQUIRE(rows.size() == 2);
+  CHECK(rows[0]["capacity_exhausted_runs"] == 2);
+  CHECK(rows[0]["success_rate"] == 0.0);
+  CHECK(rows[1]["capacity_exhausted_runs"] == 0);  // the scenario after it still ran
+  CHECK(rows[1]["success_rate"] == 1.0);
+}
+
 TEST_CASE("handplan bench --json: one row per scenario and planner with the contract's keys") {
   const Run r = run("bench " + scenario("iros09-scenario1") + " --planners pmd,rrtc --runs 2 --json");
   REQUIRE(r.exit_code == 0);
@@ -141,7 +156,7 @@ TEST_CASE("handplan bench --json: one row per scenario and planner with the cont
   REQUIRE(rows.size() == 2);
   for (const auto& row : rows) {
     for (const char* key : {"scenario", "planner", "runs", "success_rate", "median_us", "p95_us", "median_nodes",
-                            "median_checks", "median_path_length"}) {
+                            "median_checks", "median_path_length", "capacity_exhausted_runs"}) {
       CHECK(row.contains(key));
     }
     CHECK(row["scenario"] == "iros09-scenario1");

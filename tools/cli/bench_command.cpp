@@ -1,5 +1,7 @@
 // handplan bench [SCENARIO...] [--planners pmd,prm,rrtc] [--modes lazy] [--runs N] [--json]
-// Runs seeds 1..N per scenario, planner and mode in this one process.
+// Runs seeds 1..N per scenario, planner and mode in this one process. A run
+// that fills a buffer (capacity_exhausted) counts as unsolved in its row
+// (`capacity_exhausted_runs`); the command then exits 3 after printing every row.
 #include <algorithm>
 #include <cmath>
 #include <iomanip>
@@ -49,6 +51,7 @@ int run_bench(BenchOptions opt) {
                      std::string(HANDPLAN_CLI_CONFIG_DIR) + "/scenarios/iros09-scenario2.json"};
   }
   nlohmann::json rows = nlohmann::json::array();
+  bool any_capacity = false;  // some run filled a buffer: exit 3 after every row is printed
   if (!opt.json) {
     std::cout << std::left << std::setw(20) << "scenario" << std::setw(6) << "plan" << std::setw(6) << "mode"
               << std::right << std::setw(6) << "runs" << std::setw(8) << "success" << std::setw(12) << "median ms"
@@ -72,14 +75,20 @@ int run_bench(BenchOptions opt) {
         std::vector<double> times, nodes, checks, lengths, dims;
         io::NaturalnessTally naturalness;  // hand postures vs the PMD 1-2 plane (naturalness.hpp)
         int solved = 0;
+        int capacity_runs = 0;  // runs that ended in capacity_exhausted
         for (int seed = 1; seed <= opt.runs; ++seed) {
           PlannerParams params = s.params;
           params.seed = static_cast<std::uint64_t>(seed);
           params.mode = mode == "paper" ? EdgeMode::Paper : EdgeMode::Lazy;
           const io::PlanRun& run = io::run_planner(s, planner, params);
-          if (is_error(run.result.status)) {
+          if (run.result.status == Status::CapacityExhausted) {
+            // A full roadmap is this seed's failure, not the benchmark's: the row
+            // counts it (and the exit code says 3), the other runs still count.
+            ++capacity_runs;
+            std::cerr << "\nhandplan bench: " << file << ": seed " << seed << ": " << io::explain_status(s, run) << "\n";
+          } else if (is_error(run.result.status)) {
             std::cerr << "handplan bench: " << file << ": " << io::explain_status(s, run) << "\n";
-            return run.result.status == Status::CapacityExhausted ? kExitCapacity : kExitBadInput;
+            return kExitBadInput;
           }
           times.push_back(run.time_us);
           nodes.push_back(run.result.nodes);
@@ -106,7 +115,9 @@ int run_bench(BenchOptions opt) {
                               {"median_path_length", lengths.empty() ? nlohmann::json(nullptr) : nlohmann::json(quantile(lengths, 0.5))},
                               {"median_dimension", dims.empty() || planner != "pmd" ? nlohmann::json(nullptr) : nlohmann::json(quantile(dims, 0.5))},
                               {"naturalness_mean", naturalness.paths == 0 ? nlohmann::json(nullptr) : nlohmann::json(naturalness.mean())},
-                              {"naturalness_max", naturalness.paths == 0 ? nlohmann::json(nullptr) : nlohmann::json(naturalness.max)}};
+                              {"naturalness_max", naturalness.paths == 0 ? nlohmann::json(nullptr) : nlohmann::json(naturalness.max)},
+                              {"capacity_exhausted_runs", capacity_runs}};
+        any_capacity = any_capacity || capacity_runs > 0;
         rows.push_back(row);
         if (!opt.json) {
           std::cout << std::left << std::setw(20) << stem(file) << std::setw(6) << planner << std::setw(6) << mode
@@ -122,7 +133,7 @@ int run_bench(BenchOptions opt) {
     }
   }
   if (opt.json) std::cout << rows.dump(2) << "\n";
-  return kExitOk;
+  return any_capacity ? kExitCapacity : kExitOk;
 }
 
 }  // namespace

@@ -52,7 +52,9 @@ nlohmann::json summary_rows(const ScenarioRuns& scenario) {
     std::vector<double> times, cpu, thread_cpu, nodes, checks, lengths, dims;
     double natural_sum = 0.0, natural_max = 0.0;
     int solved = 0;
+    int capacity_runs = 0;  // handplan's runs that filled a buffer (OMPL's have no such end)
     for (const RunRecord& r : p.runs) {
+      if (r.status == "capacity_exhausted") ++capacity_runs;
       times.push_back(r.time_us);
       cpu.push_back(r.cpu_us);
       thread_cpu.push_back(r.main_cpu_us);
@@ -88,6 +90,7 @@ nlohmann::json summary_rows(const ScenarioRuns& scenario) {
         {"median_dimension", number_or_null(p.planner == "pmd" ? quantile(dims, 0.5) : kNaN)},
         {"naturalness_mean", solved > 0 ? nlohmann::json(natural_sum / solved) : nlohmann::json(nullptr)},
         {"naturalness_max", solved > 0 ? nlohmann::json(natural_max) : nlohmann::json(nullptr)},
+        {"capacity_exhausted_runs", capacity_runs},
         {"median_cpu_us", number_or_null(median_cpu)},
         {"median_thread_cpu_us", number_or_null(quantile(thread_cpu, 0.5))},
     };

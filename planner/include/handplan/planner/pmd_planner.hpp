@@ -184,7 +184,11 @@ Status PmdPlanner<MaxNodes, MaxEdges>::begin(const PlanRequest& request, PlanRes
   rejections_.clear();
   rng_.reseed(p.seed);
   map_.clear();
-  if (p.max_nodes > 0 && map_.set_max_nodes(p.max_nodes) != Status::Ok) return result.status = Status::InvalidArgument;
+  // Every query sets the cap, 0 meaning the compiled capacity: a planner reused
+  // after a capped query must not keep that query's cap.
+  if (map_.set_max_nodes(p.max_nodes > 0 ? p.max_nodes : MaxNodes) != Status::Ok) {
+    return result.status = Status::InvalidArgument;
+  }
 
   DofVector x_start, x_goal;
   int bad = -1;
