@@ -104,21 +104,29 @@ TEST_CASE("scenario 2 fails at j = 1 and is solved at j = 2 (both edge modes, se
   }
 }
 
-TEST_CASE("the layer trial budget (not the paper's, opt-in): 100 against the paper's T trials per hand of S (0)") {
+TEST_CASE("the layer trial budget (not the paper's, on at j = 1 by default) against the paper's T trials per hand of S") {
   // docs/PLANNER.md: once layer_trial_budget trials in a row have failed at a
-  // layer, its remaining hands of S get no trials there. Off by default.
+  // layer, its remaining hands of S get no trials there; by default B = 100 at
+  // j = 1 only (layer_trial_budget_dims = 1). A budget of 0 is the paper.
   const int runs = test::sweep_count(100);
   const io::ScenarioFile s1 = io::load_scenario(scenario_path("iros09-scenario1"));
   const io::ScenarioFile s2 = io::load_scenario(scenario_path("iros09-scenario2"));
-  REQUIRE(s1.params.layer_trial_budget == 0);
-  REQUIRE(s2.params.layer_trial_budget == 0);
+  REQUIRE(s1.params.layer_trial_budget == 100);
+  REQUIRE(s1.params.layer_trial_budget_dims == 1);
+  REQUIRE(s2.params.layer_trial_budget == 100);
+  REQUIRE(s2.params.layer_trial_budget_dims == 1);
   auto planner = std::make_unique<PmdPlanner<>>();
   auto paper = std::make_unique<PlanResult>();
   auto budget = std::make_unique<PlanResult>();
-  SUBCASE("a negative budget is an invalid argument") {
+  auto budget_j1 = std::make_unique<PlanResult>();
+  auto every_j = std::make_unique<PlanResult>();
+  SUBCASE("a negative budget or budget dimension is an invalid argument") {
     REQUIRE(planner->init(s1.robot.get(), s1.scene.get()) == Status::Ok);
     PlanRequest req = request_for(s1, 1, EdgeMode::Lazy);
     req.params.layer_trial_budget = -1;
+    CHECK(planner->plan(req, *budget) == Status::InvalidArgument);
+    req.params.layer_trial_budget = 100;
+    req.params.layer_trial_budget_dims = -1;
     CHECK(planner->plan(req, *budget) == Status::InvalidArgument);
   }
   SUBCASE("scenario 1: trials there succeed within the budget, so the plans are the paper's") {
@@ -126,7 +134,6 @@ TEST_CASE("the layer trial budget (not the paper's, opt-in): 100 against the pap
     int same = 0;
     for (int seed = 1; seed <= runs; ++seed) {
       PlanRequest req = request_for(s1, static_cast<std::uint64_t>(seed) + test::sweep_seed(0), EdgeMode::Lazy);
-      req.params.layer_trial_budget = 100;
       planner->plan(req, *budget);
       req.params.layer_trial_budget = 0;
       planner->plan(req, *paper);
@@ -140,24 +147,38 @@ TEST_CASE("the layer trial budget (not the paper's, opt-in): 100 against the pap
     MESSAGE("scenario 1: " << same << "/" << runs << " plans equal with and without the budget");
     CHECK(same == runs);
   }
-  SUBCASE("scenario 2: fewer trials at the blocked layers of j = 1 with the budget, the same j facts") {
+  SUBCASE("scenario 2: fewer trials at the blocked layers of j = 1, the same j facts; j = 2 only with dims = 0") {
     REQUIRE(planner->init(s2.robot.get(), s2.scene.get()) == Status::Ok);
-    int fewer = 0, budget_at_j2 = 0, budget_at_j1 = 0;
+    int fewer = 0, budget_at_j2 = 0, budget_at_j1 = 0, same_j1 = 0, j2_differs = 0;
     for (int seed = 1; seed <= runs; ++seed) {
       PlanRequest req = request_for(s2, static_cast<std::uint64_t>(seed) + test::sweep_seed(0), EdgeMode::Lazy);
-      req.params.layer_trial_budget = 100;
       planner->plan(req, *budget);
       req.params.layer_trial_budget = 0;
       planner->plan(req, *paper);
       fewer += budget->per_dim[0].samples < paper->per_dim[0].samples ? 1 : 0;
       budget_at_j1 += budget->solved && budget->dimension == 1 ? 1 : 0;
       budget_at_j2 += budget->solved && budget->dimension == 2 ? 1 : 0;
+      // The dimension limit: a budget of 5 (small enough to stop trials at
+      // j = 2 here, where 100 never does) up to j = 1 and at every j. j = 1
+      // is budgeted in both, j = 2 only in the second.
+      req.params.layer_trial_budget = 5;
+      planner->plan(req, *budget_j1);
+      req.params.layer_trial_budget_dims = 0;
+      planner->plan(req, *every_j);
+      same_j1 += budget_j1->per_dim[0].samples == every_j->per_dim[0].samples &&
+                         budget_j1->per_dim[0].nodes_added == every_j->per_dim[0].nodes_added
+                     ? 1
+                     : 0;
+      j2_differs += budget_j1->dims_tried >= 2 && budget_j1->per_dim[1].samples > every_j->per_dim[1].samples ? 1 : 0;
     }
     MESSAGE("scenario 2: j = 1 cheaper with the budget in " << fewer << "/" << runs << "; with the budget "
-                                                           << budget_at_j2 << "/" << runs << " at j = 2");
+                                                           << budget_at_j2 << "/" << runs << " at j = 2; a budget of 5 at every j spares"
+                                                           << " trials at j = 2 in " << j2_differs << "/" << runs);
     CHECK(fewer == runs);
     CHECK(budget_at_j1 == 0);
     CHECK(budget_at_j2 >= static_cast<int>(std::ceil(0.99 * runs)));
+    CHECK(same_j1 == runs);
+    CHECK(j2_differs == runs);
   }
 }
 

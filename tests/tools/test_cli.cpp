@@ -56,6 +56,15 @@ TEST_CASE("handplan check: malformed files exit 2 naming the problem") {
     CHECK(r.exit_code == 2);
     CHECK(r.err.find("planner.delat") != std::string::npos);
   }
+  SUBCASE("a negative trial budget or budget dimension") {
+    for (const char* key : {"layer_trial_budget", "layer_trial_budget_dims"}) {
+      auto j = load(scenario("iros09-scenario1"));
+      j["planner"][key] = -1;
+      const Run r = run("check " + write_temp("budget.json", j));
+      CHECK(r.exit_code == 2);
+      CHECK(r.err.find(std::string("planner.") + key) != std::string::npos);
+    }
+  }
   SUBCASE("a wrong size") {
     auto j = load(scenario("iros09-scenario1"));
     j["start"]["hand"].erase(0);

@@ -264,6 +264,7 @@ void write_source(std::ostream& o, const std::string& ns, const std::string& fro
     << "  p.rho = " << lit(p.rho) << ";\n"
     << "  p.max_trials = " << p.max_trials << ";\n"
     << "  p.layer_trial_budget = " << p.layer_trial_budget << ";\n"
+    << "  p.layer_trial_budget_dims = " << p.layer_trial_budget_dims << ";\n"
     << "  p.seed = " << p.seed << "u;\n"
     << "  p.max_nodes = " << p.max_nodes << ";\n"
     << "  p.k_neighbors = " << p.k_neighbors << ";\n"

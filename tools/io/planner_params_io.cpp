@@ -21,6 +21,10 @@ void read_planner_block(JsonObject& p, PlannerParams& pp, bool* seed_given) {
   pp.max_trials = static_cast<int>(positive_int("max_trials", pp.max_trials));
   pp.layer_trial_budget = static_cast<int>(p.integer_or("layer_trial_budget", pp.layer_trial_budget));
   if (pp.layer_trial_budget < 0) p.fail("layer_trial_budget", "a non-negative trial count (0: no limit, the paper)");
+  pp.layer_trial_budget_dims = static_cast<int>(p.integer_or("layer_trial_budget_dims", pp.layer_trial_budget_dims));
+  if (pp.layer_trial_budget_dims < 0) {
+    p.fail("layer_trial_budget_dims", "a non-negative dimension (the budget applies at j up to it; 0: at every j)");
+  }
   if (p.has("seed")) {
     if (seed_given == nullptr) p.fail("seed", "no seed here (a seed belongs to a scenario or the command line)");
     const long seed = p.integer("seed");

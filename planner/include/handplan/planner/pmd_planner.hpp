@@ -65,6 +65,11 @@ class PmdPlanner {
   };
 
   bool cancelled() const noexcept { return req_.cancel != nullptr && req_.cancel->load(std::memory_order_relaxed); }
+  // Does the per-layer trial budget stop trials at this j (docs/PLANNER.md)?
+  bool budget_applies() const noexcept {
+    const PlannerParams& p = req_.params;
+    return p.layer_trial_budget > 0 && (p.layer_trial_budget_dims == 0 || j_ <= p.layer_trial_budget_dims);
+  }
   bool over_total_budget() const noexcept {
     return req_.params.max_checks > 0 && checker_.checks() >= req_.params.max_checks;
   }
@@ -177,7 +182,7 @@ Status PmdPlanner<MaxNodes, MaxEdges>::begin(const PlanRequest& request, PlanRes
   req_ = request;
   const PlannerParams& p = req_.params;
   if (!(p.delta > 0.0) || p.n_per_dim <= 0 || p.n_per_dim % 2 != 0 || p.max_trials <= 0 || p.rho < 0.0 ||
-      p.layer_trial_budget < 0 || p.k_neighbors <= 0 || p.k_neighbors >= kNearestCapacity || !(p.edge_resolution > 0.0)) {
+      p.layer_trial_budget < 0 || p.layer_trial_budget_dims < 0 || p.k_neighbors <= 0 || p.k_neighbors >= kNearestCapacity || !(p.edge_resolution > 0.0)) {
     return result.status = Status::InvalidArgument;
   }
   checker_.reset_counters();
@@ -372,11 +377,11 @@ Status PmdPlanner<MaxNodes, MaxEdges>::layer_unit(PlanResult& result) noexcept {
     ++rep.nodes_added;
     result.nodes_per_layer[static_cast<std::size_t>(layer_k_)] += 1;
     next_sample();
-  } else if (++layer_trial_ >= p.max_trials ||
-             (p.layer_trial_budget > 0 && layer_failed_run_ >= p.layer_trial_budget)) {
+  } else if (++layer_trial_ >= p.max_trials || (budget_applies() && layer_failed_run_ >= p.layer_trial_budget)) {
     // T trials for this hand of S, or the layer's trial budget is spent: once
-    // `layer_trial_budget` trials in a row have failed here, the layer's
-    // remaining hands of S get none (docs/PLANNER.md; 0 = the paper's T each).
+    // `layer_trial_budget` trials in a row have failed here (at j within
+    // `layer_trial_budget_dims`), the layer's remaining hands of S get none
+    // (docs/PLANNER.md; a budget of 0 = the paper's T each).
     next_sample();
   }
   if (phase_ == Phase::Done) return Status::ArmPathBlocked;
