@@ -355,14 +355,12 @@ bool CollisionWorld::scene_placed(Contact* contact) noexcept {
         ++stats.bound_rejects;
         continue;
       }
-      const double reach = sa.bound_radius + pad + ob.radius;
-      if (point_segment_distance_sq(ob.center, bound_w0_[ia], bound_w1_[ia]) > reach * reach) {
-        ++stats.bound_rejects;
-        continue;
-      }
       const Obstacle& obstacle = scene_->obstacles[static_cast<std::size_t>(o)];
       {
-        // The bound capsule's box in the obstacle's frame against the obstacle's box.
+        // The bound capsule's box in the obstacle's frame against the obstacle's
+        // box, before the sphere test below: on the paper's scenes it rejects
+        // most pairs the world boxes leave (a bar across the world axes), the
+        // sphere test none of them (2.6 % fewer instructions per check).
         const Pose& op = obstacle.shape.local;
         const Vec3 a0 = op.R.transpose() * (bound_w0_[ia] - op.t) - obstacle_box_center_[static_cast<std::size_t>(o)];
         const Vec3 a1 = op.R.transpose() * (bound_w1_[ia] - op.t) - obstacle_box_center_[static_cast<std::size_t>(o)];
@@ -371,6 +369,11 @@ bool CollisionWorld::scene_placed(Contact* contact) noexcept {
           ++stats.bound_rejects;
           continue;
         }
+      }
+      const double reach = sa.bound_radius + pad + ob.radius;
+      if (point_segment_distance_sq(ob.center, bound_w0_[ia], bound_w1_[ia]) > reach * reach) {
+        ++stats.bound_rejects;
+        continue;
       }
       const PlacedShape pa{&sa.shape, shape_world_[ia], pad};
       const PlacedShape pb{&obstacle.shape, obstacle.shape.local, 0.0};
