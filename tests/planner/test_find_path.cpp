@@ -3,6 +3,7 @@
 // path, determinism, incremental planning, error statuses, capacity, no heap.
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 
@@ -195,12 +196,23 @@ TEST_CASE("the same seed gives the same path, bit for bit; step() equals plan()"
   // The same query spread over many small steps (a controller's cycles).
   Status st = b->begin(req, *rb);
   int steps = 0;
+  std::int64_t most_checks = 0, most_edges = 0;
   while (st == Status::InProgress) {
+    const std::int64_t checks = b->checker().checks();
+    const std::int64_t edges = b->roadmap().edge_count();
     st = b->step(*rb, 25);
+    most_checks = std::max<std::int64_t>(most_checks, b->checker().checks() - checks);
+    most_edges = std::max<std::int64_t>(most_edges, b->roadmap().edge_count() - edges);
     ++steps;
   }
   REQUIRE(st == Status::Ok);
   CHECK(steps > 10);
+  // Lazy mode: a step spends at most its budget, and a unit without checks
+  // (a node's connections) counts as one, so a step connects at most 25
+  // nodes of at most K edges each (not the whole layer set in one step).
+  CHECK(most_checks <= 25);
+  MESSAGE("most edges added in one step: " << most_edges);
+  CHECK(most_edges <= 25 * req.params.k_neighbors);
   REQUIRE(ra->path.size() == rb->path.size());
   for (std::size_t i = 0; i < ra->path.size(); ++i) CHECK((ra->path[i].array() == rb->path[i].array()).all());
   CHECK(ra->collision_checks == rb->collision_checks);

@@ -13,8 +13,10 @@
  *     (it sets an atomic flag the planner polls between samples).
  *   - handplan_tick() does a bounded amount of work (one HAL read and write,
  *     one trajectory sample); handplan_plan_step() works until about
- *     `check_budget` collision checks are spent. A controller calls tick()
- *     first in each period, then plan_step() with what time is left.
+ *     `check_budget` collision checks are spent (a unit of work without a
+ *     check counts as one, and a graph search only opens a step). A
+ *     controller calls tick() first in each period, then plan_step() with
+ *     what time is left.
  *
  * Units: angles in rad, lengths in m, times in s. Joint vectors are in the
  * planner's configuration order: the arm's joints in chain order, then the 13
@@ -152,7 +154,9 @@ void handplan_default_plan_request(handplan_plan_request* request);
  * FAULTED. A query already in progress is abandoned. Ok: call plan_step(). */
 handplan_status handplan_plan_begin(const handplan_plan_request* request);
 /* Works until about `check_budget` collision checks more are spent (0: to
- * the end; a step may overrun by one unit of work, at most k edges) and
+ * the end; a unit of work that makes no check, such as connecting a node in
+ * lazy mode, counts as one check; a graph search runs only at the start of
+ * a step; a step may overrun by one unit of work, at most k edges) and
  * returns IN_PROGRESS, or the query's end: OK (solved), NO_PATH,
  * ARM_PATH_BLOCKED, BUDGET_EXHAUSTED, CANCELLED, CAPACITY_EXHAUSTED. After
  * the end it returns the same status again. NO_PLAN if no query was begun. */

@@ -48,8 +48,10 @@ class PmdPlanner {
   // Incremental planning (a controller spreads a query over its cycles):
   // begin() checks the query and sets up; each step() works until about
   // `check_budget` collision checks more have been spent (0: no limit) and
-  // returns InProgress, or the final status (Ok = solved). One unit of work —
-  // a sample, a node's connections, a search — is never split, so a step may
+  // returns InProgress, or the final status (Ok = solved). A unit of work
+  // that makes no check (a node's connections in lazy mode, a search) counts
+  // as one check, and a search only opens a step. One unit of work — a
+  // sample, a node's connections, a search — is never split, so a step may
   // overrun its budget by one unit (at most k_neighbors edges in paper mode).
   Status begin(const PlanRequest& request, PlanResult& result) noexcept;
   Status step(PlanResult& result, std::int64_t check_budget) noexcept;
@@ -244,14 +246,22 @@ void PmdPlanner<MaxNodes, MaxEdges>::start_dimension(PlanResult& result) noexcep
 template <int MaxNodes, int MaxEdges>
 Status PmdPlanner<MaxNodes, MaxEdges>::step(PlanResult& result, std::int64_t check_budget) noexcept {
   if (phase_ == Phase::Idle || phase_ == Phase::Done) return result.status;
-  const std::int64_t stop_at = check_budget > 0 ? checker_.checks() + check_budget : -1;
+  // The step's work, in checks: a unit that makes none (connecting a node in
+  // lazy mode, a search) counts as one, so that a step does at most
+  // `check_budget` units; and a graph search, the costliest unit without a
+  // check (~0.1 ms on scenario 2's roadmap), only opens a step.
+  std::int64_t spent = 0;
   while (phase_ != Phase::Done) {
     // A found path is always smoothed and returned: cancellation and the total
     // budget apply until then (smoothing is bounded by smoothing_attempts).
     if (phase_ != Phase::Smooth && cancelled()) return finish(result, Status::Cancelled);
     if (phase_ != Phase::Smooth && over_total_budget()) return finish(result, Status::BudgetExhausted);
-    if (stop_at >= 0 && checker_.checks() >= stop_at) return result.status = Status::InProgress;
-    const std::int64_t left = stop_at >= 0 ? stop_at - checker_.checks() : 0;
+    if (check_budget > 0 && (spent >= check_budget || (spent > 0 && phase_ == Phase::Search &&
+                                                       search_stage_ == SearchStage::AStar))) {
+      return result.status = Status::InProgress;
+    }
+    const std::int64_t left = check_budget > 0 ? check_budget - spent : 0;
+    const std::int64_t checks_before = checker_.checks();
     Status st = Status::Ok;
     switch (phase_) {
       case Phase::BuildSet: st = build_set_unit(result); break;
@@ -263,6 +273,8 @@ Status PmdPlanner<MaxNodes, MaxEdges>::step(PlanResult& result, std::int64_t che
       case Phase::Done: break;
     }
     if (st != Status::Ok) return finish(result, st);
+    const std::int64_t checks = checker_.checks() - checks_before;
+    spent += checks > 0 ? checks : 1;
   }
   return finish(result, Status::Ok);  // solved, or every dimension tried
 }
