@@ -13,6 +13,7 @@
 #include "alloc_counter.hpp"
 #include "handplan/geometry/collision_world.hpp"
 #include "handplan/planner/rng.hpp"
+#include "random_config.hpp"
 #include "scenario_io.hpp"
 #include "test_support.hpp"
 
@@ -22,14 +23,6 @@ namespace {
 
 io::ScenarioFile scenario(const char* name) {
   return io::load_scenario(test::source_dir() + "/config/scenarios/" + name + ".json");
-}
-
-DofVector uniform_config(const RobotModel& r, Rng& rng) {
-  DofVector q(r.dof_count);
-  for (int d = 0; d < r.dof_count; ++d) {
-    q[d] = rng.uniform(r.dofs[static_cast<std::size_t>(d)].lower, r.dofs[static_cast<std::size_t>(d)].upper);
-  }
-  return q;
 }
 
 // On the start-goal line, every DOF moved by up to `jitter` of its range, clamped.
@@ -86,7 +79,7 @@ TEST_CASE("fast and reference collision checks agree on random configurations of
     Rng rng(test::sweep_seed(1));
     const int n = test::sweep_count(2000);
     Tally uniform, line;
-    for (int i = 0; i < n; ++i) compare(*fast, *ref, uniform_config(*s.robot, rng), uniform);
+    for (int i = 0; i < n; ++i) compare(*fast, *ref, test::uniform_in_ranges(*s.robot, rng), uniform);
     for (int i = 0; i < n; ++i) compare(*fast, *ref, near_line(s, rng, 0.05), line);
     MESSAGE(std::string(name) << ": uniform free/self/scene " << uniform.free << "/" << uniform.self << "/" << uniform.scene
                  << ", near the line " << line.free << "/" << line.self << "/" << line.scene);
@@ -141,7 +134,7 @@ TEST_CASE("the world's forward kinematics equals forward_kinematics bit for bit"
   const int n = test::sweep_count(2000);
   int differing = 0;
   for (int i = 0; i < n; ++i) {
-    const DofVector q = uniform_config(*s.robot, rng);
+    const DofVector q = test::uniform_in_ranges(*s.robot, rng);
     world->forward(q, a);
     forward_kinematics(*s.robot, q, b);
     REQUIRE(a.count == b.count);

@@ -6,7 +6,9 @@
 #include <Eigen/Dense>
 #include <cmath>
 
-namespace handplan::test {
+// In a namespace of their own, so that a test brings them in with one
+// using-directive (`using namespace test::homogeneous;`).
+namespace handplan::test::homogeneous {
 
 using M4 = Eigen::Matrix4d;
 
@@ -45,4 +47,4 @@ inline M4 axis_angle_m4(double wx, double wy, double wz, double deg) {
   return m;
 }
 
-}  // namespace handplan::test
+}  // namespace handplan::test::homogeneous

@@ -12,6 +12,7 @@
 #include "handplan/geometry/kinematics.hpp"
 #include "handplan/planner/rng.hpp"
 #include "homogeneous.hpp"
+#include "random_config.hpp"
 #include "robot_io.hpp"
 #include "test_support.hpp"
 
@@ -19,12 +20,7 @@ using namespace handplan;
 
 namespace {
 
-using test::M4;
-using test::axis_angle_m4;
-using test::rad;
-using test::rot_x;
-using test::rot_z;
-using test::trans;
+using namespace test::homogeneous;
 
 // Kautham's modified DH step (lengths mm, angles deg), q in Kautham's convention.
 M4 dh(double alpha, double a, double theta, double d, double q) {
@@ -93,11 +89,7 @@ TEST_CASE("fingertips agree with Kautham's DH chain evaluated independently (see
   double worst = 0.0;
   for (int i = 0; i < n; ++i) {
     // A random posture in handplan's convention (degrees)...
-    DofVector q(robot->dof_count);
-    for (int d = 0; d < robot->dof_count; ++d) {
-      const DofModel& m = robot->dofs[static_cast<std::size_t>(d)];
-      q[d] = rng.uniform(m.lower, m.upper);
-    }
+    const DofVector q = test::uniform_in_ranges(*robot, rng);
     auto deg = [&](const char* name) { return q[find_dof(*robot, name)] * 180.0 / M_PI; };
     // ... and the same physical pose in Kautham's: flexion and thumb rotation negated.
     KauthamPose k{};

@@ -18,6 +18,7 @@
 #include "handplan/geometry/kinematics.hpp"
 #include "handplan/planner/rng.hpp"
 #include "homogeneous.hpp"
+#include "random_config.hpp"
 #include "robot_io.hpp"
 #include "scenario_io.hpp"
 #include "command.hpp"
@@ -27,12 +28,7 @@ using namespace handplan;
 
 namespace {
 
-using test::M4;
-using test::axis_angle_m4;
-using test::rad;
-using test::rot_x;
-using test::rot_z;
-using test::trans;
+using namespace test::homogeneous;
 
 // One joint of a Kautham .dh file (mm, deg).
 struct KJoint {
@@ -178,11 +174,7 @@ TEST_CASE("sah_tx90: fingertips agree with TX90_RHand.dh chained independently (
   const int n = test::sweep_count(100);
   double worst = 0.0;
   for (int i = 0; i < n; ++i) {
-    DofVector q(robot->dof_count);
-    for (int d = 0; d < robot->dof_count; ++d) {
-      const DofModel& m = robot->dofs[static_cast<std::size_t>(d)];
-      q[d] = rng.uniform(m.lower, m.upper);
-    }
+    const DofVector q = test::uniform_in_ranges(*robot, rng);
     std::map<std::string, M4> world;
     for (const auto& [name, k] : joints) {
       const M4 parent = k.parent.empty() ? M4::Identity() : world.at(k.parent);
