@@ -91,6 +91,24 @@ inline Status node_limit_status(int limit, int capacity) noexcept {
   return limit >= capacity ? Status::CapacityExhausted : Status::NoPath;
 }
 
+// The start of a run: counters, rejection tally and rng reset, the query
+// checked and mapped to planning coordinates (prepare_query's statuses), and
+// the run's one report set up for the full space (j = 0). Ok or the status.
+inline Status begin_full_space_run(ConfigChecker& checker, RejectionStats& rejections, Rng& rng,
+                                   const PlanRequest& request, PlanResult& result, DofVector& x_start,
+                                   DofVector& x_goal) noexcept {
+  checker.reset_counters();
+  rejections.clear();
+  rng.reseed(request.params.seed);
+  int bad_dof = -1;
+  Contact contact;
+  const Status st = prepare_query(checker, request, x_start, x_goal, &bad_dof, &contact);
+  if (st != Status::Ok) return st;
+  result.dims_tried = 1;
+  result.per_dim[0].j = 0;  // the full space, not a PMD dimension
+  return Status::Ok;
+}
+
 // The most frequent colliding pairs, into the run's report.
 inline void summarize_rejections(const RejectionStats& stats, DimensionReport& rep) noexcept {
   rep.top_scene_pair = stats.most_frequent(ContactKind::Scene, &rep.top_scene_count);

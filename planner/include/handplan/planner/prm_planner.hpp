@@ -147,21 +147,12 @@ Status PrmPlanner<MaxNodes, MaxEdges>::plan(const PlanRequest& request, PlanResu
   }
   const int limit = full_space_node_limit(p, MaxNodes);
   if (limit < 2) return result.status = Status::InvalidArgument;
-  checker_.reset_counters();
-  rejections_.clear();
-  rng_.reseed(p.seed);
   map_.clear();
   map_.set_max_nodes(limit);  // 2..MaxNodes on an empty roadmap: cannot fail
-
   DofVector x_start, x_goal;
-  int bad_dof = -1;
-  Contact contact;
-  Status st = prepare_query(checker_, request, x_start, x_goal, &bad_dof, &contact);
+  Status st = begin_full_space_run(checker_, rejections_, rng_, request, result, x_start, x_goal);
   if (st != Status::Ok) return result.status = st;
-
-  result.dims_tried = 1;
   DimensionReport& rep = result.per_dim[0];
-  rep.j = 0;  // the full space, not a PMD dimension
   Local local(CheckerValidity{&checker_}, p.edge_resolution);
 
   NodeId start = kNoNode;
