@@ -115,6 +115,26 @@ TEST_CASE("handplan plan: the result contract, and validate accepts it") {
   CHECK(v.err.find("segment 0") != std::string::npos);
 }
 
+TEST_CASE("handplan validate: the default resolution scales with the robot's edge resolution") {
+  // sah_arm3 keeps 0.002; sah_tx90 (edge resolution 0.0015) gets 0.0003, and
+  // its path still passes; --resolution overrides the default.
+  const struct {
+    const char* scene;
+    const char* resolution;
+  } cases[] = {{"iros09-scenario1", "resolution 0.002\n"}, {"tx90-scenario1", "resolution 0.0003\n"}};
+  for (const auto& c : cases) {
+    CAPTURE(c.scene);
+    const std::string out = test::scratch_path(std::string(c.scene) + "_result.json");
+    REQUIRE(run("plan " + scenario(c.scene) + " --json --seed 1 --out " + out).exit_code == 0);
+    const Run v = run("validate " + scenario(c.scene) + " " + out);
+    CHECK(v.exit_code == 0);
+    CHECK(v.out.find(c.resolution) != std::string::npos);
+    const Run coarse = run("validate " + scenario(c.scene) + " " + out + " --resolution 0.01");
+    CHECK(coarse.exit_code == 0);
+    CHECK(coarse.out.find("resolution 0.01\n") != std::string::npos);
+  }
+}
+
 TEST_CASE("handplan plan: bad queries exit 2 naming the status, a small roadmap exits 3") {
   auto j = load(scenario("iros09-scenario1"));
   SUBCASE("out of range") {

@@ -12,7 +12,7 @@ namespace {
 struct ValidateOptions {
   std::string scenario;
   std::string result;
-  double resolution = io::kValidateResolution;
+  double resolution = 0.0;  // 0: the robot's default (io::default_validate_resolution)
 };
 
 int run_validate(const ValidateOptions& opt) {
@@ -34,14 +34,15 @@ int run_validate(const ValidateOptions& opt) {
     std::cerr << "handplan validate: " << opt.result << ": the path does not start at the scenario's start and end at its goal\n";
     return kExitNoPath;
   }
-  const io::PathCheck check = io::validate_path(*s.robot, *s.scene, path, opt.resolution);
+  const double resolution = opt.resolution > 0.0 ? opt.resolution : io::default_validate_resolution(s.robot_info);
+  const io::PathCheck check = io::validate_path(*s.robot, *s.scene, path, resolution);
   if (!check.valid) {
     std::cerr << "handplan validate: invalid: segment " << check.bad_segment << " (waypoint " << check.bad_segment
               << " -> " << check.bad_segment + 1 << ") at t = " << check.bad_t << ": " << check.reason << "\n";
     return kExitNoPath;
   }
   std::cout << "valid: " << path.size() << " waypoints, " << check.samples << " samples at resolution "
-            << opt.resolution << "\n";
+            << resolution << "\n";
   return kExitOk;
 }
 
@@ -52,7 +53,9 @@ void add_validate_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("validate", "Re-check a result's path densely against the scenario");
   cmd->add_option("scenario", opt->scenario, "Scenario file")->required();
   cmd->add_option("result", opt->result, "Result JSON (handplan plan --json, or the firmware's)")->required();
-  cmd->add_option("--resolution", opt->resolution, "Largest step of any DOF between samples (normalized units)")
+  cmd->add_option("--resolution", opt->resolution,
+                  "Largest step of any DOF between samples (normalized units; default: 0.002, scaled by the "
+                  "robot's edge resolution against 0.01)")
       ->check(CLI::PositiveNumber);
   cmd->callback([opt] { set_exit_code(run_validate(*opt)); });
 }

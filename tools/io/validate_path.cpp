@@ -8,6 +8,12 @@
 
 namespace handplan::io {
 
+double default_validate_resolution(const RobotInfo& robot) {
+  const double paper_edge = PlannerParams{}.edge_resolution;
+  const double scale = robot.planner.edge_resolution / paper_edge;
+  return scale > 0.0 && scale < 1.0 ? kValidateResolution * scale : kValidateResolution;
+}
+
 PathCheck validate_path(const RobotModel& robot_in, const Scene& scene, const std::vector<DofVector>& path,
                         double resolution) {
   PathCheck out;

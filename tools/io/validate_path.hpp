@@ -12,10 +12,19 @@
 #include <vector>
 
 #include "handplan/geometry/collision_world.hpp"
+#include "robot_io.hpp"
 
 namespace handplan::io {
 
 inline constexpr double kValidateResolution = 0.002;
+
+// The default resolution for a robot: kValidateResolution scaled like the
+// robot's own default edge resolution against the paper's (0.01), never
+// coarser. sah_arm3: 0.002 (a fingertip moves at most ~2 mm per sample);
+// sah_tx90 (edge resolution 0.0015, docs/ROBOTS.md): 0.0003, about the same
+// metres per sample on its 540-degree joints. The scenario's own planner block
+// does not change it: a coarse planner must not make its check coarser.
+double default_validate_resolution(const RobotInfo& robot);
 
 struct PathCheck {
   bool valid = true;
