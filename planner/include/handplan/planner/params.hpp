@@ -21,14 +21,14 @@ struct PlannerParams {
   int n_per_dim = 8;            // N = n_per_dim * j hand configurations in S
   double rho = 0.05;            // ρ: radius of the arm neighbourhood for resampling
   int max_trials = 100;         // T: resampling trials per failed (θ_k, s)
-  // Not the paper's (docs/PLANNER.md, "Deviation: the trial budget at j = 1"):
+  // Not the paper's (docs/PLANNER.md, "Deviation: the per-layer trial budget"):
   // once this many resampling trials in a row have failed at a layer, its
   // remaining hands of S get no trials there (a trial's draw does not depend
   // on the hand of S). 0 = no limit, the paper's T trials for every hand of S.
   int layer_trial_budget = 100;
   // The budget applies while j <= this; 0 = at every j. Default 1: at j = 1
   // it halves scenario 2's checks and no committed scene lost a solution
-  // (30 seeds each); at every j it cost clutter-32-seed5 6 of 10.
+  // (30 seeds each); at every j it cost clutter-32-seed5 23 of 30.
   int layer_trial_budget_dims = 1;
   std::uint64_t seed = 1;
   int max_nodes = 0;            // run-time roadmap cap; 0 = the compiled capacity
