@@ -183,6 +183,50 @@ TEST_CASE("the layer trial budget (not the paper's, on at j = 1 by default) agai
   }
 }
 
+TEST_CASE("the lazy edge order changes the checks, not the plans") {
+  // docs/PLANNER.md, "Lazy edge order": a lazy search ends at the shortest
+  // path of the roadmap whose edges are all valid, whichever order it checks
+  // them in, so coarse to fine (the default) and edge by edge return the same
+  // plan; coarse to fine finds the blocked edges of abandoned candidates with
+  // fewer checks. Both also resumed over small steps.
+  const int runs = test::sweep_count(20);
+  auto planner = std::make_unique<PmdPlanner<>>();
+  auto ctf = std::make_unique<PlanResult>();
+  auto ebe = std::make_unique<PlanResult>();
+  auto stepped = std::make_unique<PlanResult>();
+  for (const char* name : {"iros09-scenario1", "tx90-scenario1"}) {
+    CAPTURE(name);
+    const io::ScenarioFile s = io::load_scenario(scenario_path(name));
+    REQUIRE(s.params.lazy_order == LazyOrder::CoarseToFine);
+    REQUIRE(planner->init(s.robot.get(), s.scene.get()) == Status::Ok);
+    int same = 0, resumed_same = 0;
+    std::int64_t checks_ctf = 0, checks_ebe = 0;
+    for (int seed = 1; seed <= runs; ++seed) {
+      PlanRequest req = request_for(s, static_cast<std::uint64_t>(seed) + test::sweep_seed(0), EdgeMode::Lazy);
+      planner->plan(req, *ctf);
+      // The same order over steps of 7 checks: the sweep pauses and resumes.
+      Status st = planner->begin(req, *stepped);
+      while (st == Status::InProgress) st = planner->step(*stepped, 7);
+      resumed_same += stepped->collision_checks == ctf->collision_checks && stepped->path.size() == ctf->path.size() ? 1 : 0;
+      req.params.lazy_order = LazyOrder::EdgeByEdge;
+      planner->plan(req, *ebe);
+      bool equal = ctf->solved && ebe->solved && ctf->dimension == ebe->dimension && ctf->nodes == ebe->nodes &&
+                   ctf->edges == ebe->edges && ctf->path.size() == ebe->path.size();
+      for (std::size_t i = 0; equal && i < ctf->path.size(); ++i) {
+        equal = (ctf->path[i].array() == ebe->path[i].array()).all();
+      }
+      same += equal ? 1 : 0;
+      checks_ctf += ctf->collision_checks;
+      checks_ebe += ebe->collision_checks;
+    }
+    MESSAGE(std::string(name) << ": " << same << "/" << runs << " plans equal; checks " << checks_ctf << " coarse to fine, "
+                 << checks_ebe << " edge by edge");
+    CHECK(same == runs);
+    CHECK(resumed_same == runs);
+    CHECK(checks_ctf < checks_ebe);
+  }
+}
+
 TEST_CASE("the same seed gives the same path, bit for bit; step() equals plan()") {
   const io::ScenarioFile s = io::load_scenario(scenario_path("iros09-scenario2"));
   auto a = std::make_unique<PmdPlanner<>>();

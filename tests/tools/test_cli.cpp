@@ -65,6 +65,16 @@ TEST_CASE("handplan check: malformed files exit 2 naming the problem") {
       CHECK(r.err.find(std::string("planner.") + key) != std::string::npos);
     }
   }
+  SUBCASE("an unknown lazy edge order") {
+    auto j = load(scenario("iros09-scenario1"));
+    j["planner"]["lazy_order"] = "random";
+    const Run r = run("check " + write_temp("lazy_order.json", j));
+    CHECK(r.exit_code == 2);
+    CHECK(r.err.find("planner.lazy_order") != std::string::npos);
+    CHECK(r.err.find("edge_by_edge") != std::string::npos);
+    j["planner"]["lazy_order"] = "edge_by_edge";
+    CHECK(run("check " + write_temp("lazy_order_ok.json", j)).exit_code == 0);
+  }
   SUBCASE("a wrong size") {
     auto j = load(scenario("iros09-scenario1"));
     j["start"]["hand"].erase(0);

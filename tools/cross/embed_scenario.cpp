@@ -270,6 +270,7 @@ void write_source(std::ostream& o, const std::string& ns, const std::string& fro
     << "  p.k_neighbors = " << p.k_neighbors << ";\n"
     << "  p.edge_resolution = " << lit(p.edge_resolution) << ";\n"
     << "  p.mode = EdgeMode::" << edge_mode_tag(p.mode) << ";\n"
+    << "  p.lazy_order = LazyOrder::" << (p.lazy_order == LazyOrder::CoarseToFine ? "CoarseToFine" : "EdgeByEdge") << ";\n"
     << "  p.ordering = PmdOrdering::" << ordering_tag(p.ordering) << ";\n"
     << "  p.smoothing = " << (p.smoothing ? "true" : "false") << ";\n"
     << "  p.smoothing_attempts = " << p.smoothing_attempts << ";\n"

@@ -44,6 +44,15 @@ void read_planner_block(JsonObject& p, PlannerParams& pp, bool* seed_given) {
   } else {
     p.fail("mode", "\"paper\" or \"lazy\"");
   }
+  const std::string lazy_order =
+      p.string_or("lazy_order", pp.lazy_order == LazyOrder::CoarseToFine ? "coarse_to_fine" : "edge_by_edge");
+  if (lazy_order == "coarse_to_fine") {
+    pp.lazy_order = LazyOrder::CoarseToFine;
+  } else if (lazy_order == "edge_by_edge") {
+    pp.lazy_order = LazyOrder::EdgeByEdge;
+  } else {
+    p.fail("lazy_order", "\"coarse_to_fine\" (every edge's midpoint first) or \"edge_by_edge\"");
+  }
   const std::string ordering =
       p.string_or("ordering", pp.ordering == PmdOrdering::ByProjection ? "projection" : "box_size");
   if (ordering == "projection") {

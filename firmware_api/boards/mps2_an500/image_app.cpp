@@ -44,7 +44,7 @@ bool params_match_api(const PlannerParams& p) noexcept {
   return p.delta == d.delta && p.n_per_dim == d.n_per_dim && p.rho == d.rho && p.max_trials == d.max_trials &&
          p.layer_trial_budget == d.layer_trial_budget && p.layer_trial_budget_dims == d.layer_trial_budget_dims &&
          p.max_nodes == d.max_nodes && p.k_neighbors == d.k_neighbors && p.edge_resolution == d.edge_resolution &&
-         p.ordering == d.ordering && p.smoothing == d.smoothing && p.smoothing_attempts == d.smoothing_attempts;
+         p.ordering == d.ordering && p.lazy_order == d.lazy_order && p.smoothing == d.smoothing && p.smoothing_attempts == d.smoothing_attempts;
 }
 
 std::uint64_t now(TickSource ticks) noexcept { return ticks != nullptr ? ticks() : 0; }

@@ -16,6 +16,13 @@ enum class PmdOrdering : std::uint8_t {
   ByBoxSize,     // the paper's alternative: the box size λ_i, largest first
 };
 
+// The order in which a lazy search checks a candidate path's edges
+// (docs/PLANNER.md, "Lazy edge order"); FIND PATH only.
+enum class LazyOrder : std::uint8_t {
+  CoarseToFine,  // every edge's midpoint, then every edge's quarter points, ... (path_sweep.hpp)
+  EdgeByEdge,    // each edge in full, from the start side (GraphSearch::lazy_astar's order)
+};
+
 struct PlannerParams {
   double delta = 0.04;          // Δ: spacing of the arm configurations along the line
   int n_per_dim = 8;            // N = n_per_dim * j hand configurations in S
@@ -35,6 +42,7 @@ struct PlannerParams {
   int k_neighbors = 10;         // K: nearest nodes tried per node in layers k-1, k, k+1
   double edge_resolution = 0.01;  // local planner step (normalized units)
   EdgeMode mode = EdgeMode::Lazy;
+  LazyOrder lazy_order = LazyOrder::CoarseToFine;
   PmdOrdering ordering = PmdOrdering::ByProjection;
   bool smoothing = true;
   int smoothing_attempts = 5;  // few: each costs a long segment check (docs/PLANNER.md)

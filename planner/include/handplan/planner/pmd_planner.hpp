@@ -14,6 +14,7 @@
 #include "handplan/planner/local_planner.hpp"
 #include "handplan/planner/nearest.hpp"
 #include "handplan/planner/params.hpp"
+#include "handplan/planner/path_sweep.hpp"
 #include "handplan/planner/plan_result.hpp"
 #include "handplan/planner/planning_space.hpp"
 #include "handplan/planner/query.hpp"
@@ -129,9 +130,11 @@ class PmdPlanner {
   Contact layer_arm_contact_;
   NodeId first_new_ = 0, connect_next_ = 0;            // Connect
   SearchStage search_stage_ = SearchStage::Start;      // Search
-  std::size_t search_edge_ = 1;
+  std::size_t search_edge_ = 1;                        // EdgeByEdge: the path's edge being checked
   bool edge_started_ = false;
   SegmentProgress edge_progress_;
+  PathSweep<static_cast<std::size_t>(kPathCapacity), CheckerValidity> sweep_{CheckerValidity{nullptr}};  // CoarseToFine
+  std::array<std::int8_t, MaxEdges> edge_levels_{};    // per edge: bisection levels verified free (path_sweep.hpp)
   LocalPlanner<CheckerValidity> smooth_local_{CheckerValidity{nullptr}};  // Smooth
   ShortcutRun<static_cast<std::size_t>(kPathCapacity), CheckerValidity, EuclideanDistance> smoothing_;
 };
@@ -191,6 +194,7 @@ Status PmdPlanner<MaxNodes, MaxEdges>::begin(const PlanRequest& request, PlanRes
   rejections_.clear();
   rng_.reseed(p.seed);
   map_.clear();
+  edge_levels_.fill(0);
   // Every query sets the cap, 0 meaning the compiled capacity: a planner reused
   // after a capped query must not keep that query's cap.
   if (map_.set_max_nodes(p.max_nodes > 0 ? p.max_nodes : MaxNodes) != Status::Ok) {
@@ -452,10 +456,11 @@ Status PmdPlanner<MaxNodes, MaxEdges>::connect_unit(PlanResult& result) noexcept
 }
 
 // FIND PATH 2d: search; on failure go on with j + 1 (one roadmap across all j).
-// Lazy mode: A*, then the path's unchecked edges in order, one segment check
-// per unit (paused and resumed when the step's allowance runs out); a blocked
-// edge is marked invalid and A* runs again — GraphSearch::lazy_astar's order,
-// spread over bounded steps.
+// Lazy mode: A*, then the path's unchecked edges, coarse to fine over the
+// whole path (path_sweep.hpp; or each edge in full from the start side, the
+// order of GraphSearch::lazy_astar, with lazy_order = EdgeByEdge), paused and
+// resumed when the step's allowance runs out; the blocked edge found is marked
+// invalid and A* runs again.
 template <int MaxNodes, int MaxEdges>
 Status PmdPlanner<MaxNodes, MaxEdges>::search_unit(PlanResult& result, std::int64_t left) noexcept {
   const PlannerParams& p = req_.params;
@@ -473,10 +478,24 @@ Status PmdPlanner<MaxNodes, MaxEdges>::search_unit(PlanResult& result, std::int6
       if (p.mode != EdgeMode::Lazy) return search_found(result);
       search_edge_ = 1;
       edge_started_ = false;
+      if (p.lazy_order == LazyOrder::CoarseToFine) {
+        sweep_.set_validity(CheckerValidity{&checker_});
+        sweep_.begin(map_, node_path_, [this](NodeId n) noexcept { return search_.edge_into(n); }, p.edge_resolution,
+                     edge_levels_.data());
+      }
       search_stage_ = SearchStage::Edges;
       return Status::Ok;
     }
     case SearchStage::Edges:
+      if (p.lazy_order == LazyOrder::CoarseToFine) {
+        const SegmentState st = sweep_.advance(map_, left);
+        if (st == SegmentState::Pending) return Status::Ok;  // out of allowance: resume here
+        if (st == SegmentState::Blocked) {
+          search_stage_ = SearchStage::AStar;
+          return Status::Ok;
+        }
+        return search_found(result);
+      }
       for (; search_edge_ < node_path_.size(); ++search_edge_) {
         const EdgeId e = search_.edge_into(node_path_[search_edge_]);
         if (map_.edge_state(e) == EdgeState::Valid) continue;

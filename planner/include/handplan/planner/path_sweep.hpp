@@ -1,0 +1,140 @@
+// Lazy validation of a candidate path, coarse to fine: the midpoint of every
+// unchecked edge of the path first, then every edge's quarter points, then its
+// eighth points, ..., until neighbouring samples are at most `resolution`
+// apart on every edge. A blocked edge is then found after about one check per
+// edge of the path, instead of after every edge before it has been checked in
+// full (the edge-by-edge order of GraphSearch::lazy_astar), and most candidate
+// paths of a lazy search are abandoned that way (docs/PLANNER.md, "Lazy edge
+// order").
+//
+// The points of an edge are exactly the local planner's
+// (LocalPlanner::check_segment(from, to, false): both ends are roadmap nodes,
+// known valid), computed with the same arithmetic, so every edge the sweep
+// marks gets the verdict the local planner would give it; only the order of
+// the checks, and hence which blocked edge is found first, differs.
+// A search abandons a path at its first blocked edge, so the sweep keeps, per
+// roadmap edge, the deepest level it has verified (`verified`, the caller's
+// array indexed by EdgeId, 0 for a new edge): a later sweep of a path through
+// that edge resumes below it, and no point is checked twice.
+// Resumable: advance() does at most a given number of checks and says where
+// the sweep stands. Nothing allocates.
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+
+#include "handplan/planner/local_planner.hpp"
+#include "handplan/planner/path.hpp"
+#include "handplan/planner/roadmap.hpp"
+
+namespace handplan {
+
+template <std::size_t N, class Validity, class Distance = EuclideanDistance>
+class PathSweep {
+ public:
+  explicit PathSweep(Validity valid = Validity{}, Distance distance = Distance{}) noexcept
+      : valid_(valid), distance_(distance) {}
+  void set_validity(Validity valid) noexcept { valid_ = valid; }
+
+  // Sets up the sweep of `path`: edge_into(node) is the roadmap edge by which
+  // the path reaches `node` (GraphSearch::edge_into); verified[e] the levels of
+  // edge e already checked free. Edges already Valid are skipped. Nothing is
+  // checked yet. `verified` must outlive the sweep.
+  template <class RoadmapT, class EdgeInto>
+  void begin(const RoadmapT& map, const NodePath<N>& path, EdgeInto edge_into, double resolution,
+             std::int8_t* verified) noexcept {
+    verified_ = verified;
+    count_ = path.size() > 1 ? path.size() - 1 : 0;
+    level_ = 1;
+    index_ = 1;
+    at_ = 0;
+    max_depth_ = 0;
+    blocked_ = kNoEdge;
+    for (std::size_t i = 0; i < count_; ++i) {
+      const NodeId from = path[i], to = path[i + 1];
+      const EdgeId e = edge_into(to);
+      edges_[i] = e;
+      from_[i] = from;
+      to_[i] = to;
+      if (map.edge_state(e) == EdgeState::Valid) {
+        depth_[i] = kSkip;
+        continue;
+      }
+      // A segment the local planner refuses (non-finite, too long) is blocked, unchecked.
+      const int depth = bisection_depth(distance_(map.config(from), map.config(to)), resolution);
+      depth_[i] = static_cast<std::int8_t>(depth < 0 ? kRefused : depth);
+      if (depth > max_depth_) max_depth_ = depth;
+    }
+    state_ = SegmentState::Pending;
+  }
+
+  // At most max_checks more checks (0: no limit). Pending: out of allowance,
+  // call again. Free: every edge of the path is Valid now (marked). Blocked:
+  // blocked_edge() is marked Invalid; of the path's other edges, those whose
+  // every level is checked are Valid, the rest keep their state.
+  template <class RoadmapT>
+  SegmentState advance(RoadmapT& map, std::int64_t max_checks) noexcept {
+    if (state_ != SegmentState::Pending) return state_;
+    for (std::size_t i = 0; i < count_; ++i) {
+      if (depth_[i] == kRefused) return block(map, i);
+    }
+    std::int64_t left = max_checks > 0 ? max_checks : -1;
+    for (; level_ <= max_depth_; ++level_, at_ = 0, index_ = 1) {
+      const std::int64_t denominator = std::int64_t{1} << level_;
+      const double inv = 1.0 / static_cast<double>(denominator);  // exact: a power of two
+      for (; at_ < count_; ++at_, index_ = 1) {
+        // Done at a coarser level, skipped, or verified by an earlier sweep.
+        if (depth_[at_] < level_ || verified_[edges_[at_]] >= level_) continue;
+        const DofVector& from = map.config(from_[at_]);
+        const DofVector delta = map.config(to_[at_]) - from;
+        for (; index_ < denominator; index_ += 2) {
+          if (left == 0) return SegmentState::Pending;
+          const DofVector q = from + (static_cast<double>(index_) * inv) * delta;
+          ++checks_;
+          if (!valid_(q)) return block(map, at_);
+          if (left > 0) --left;
+        }
+        verified_[edges_[at_]] = static_cast<std::int8_t>(level_);
+        // Its last level: the edge is valid whatever the rest of the path holds.
+        if (level_ == depth_[at_]) map.set_edge_state(edges_[at_], EdgeState::Valid);
+      }
+    }
+    for (std::size_t i = 0; i < count_; ++i) {
+      if (depth_[i] != kSkip) map.set_edge_state(edges_[i], EdgeState::Valid);  // and those without points
+    }
+    return state_ = SegmentState::Free;
+  }
+
+  SegmentState state() const noexcept { return state_; }
+  EdgeId blocked_edge() const noexcept { return blocked_; }
+  std::int64_t checks() const noexcept { return checks_; }  // since construction
+
+ private:
+  static constexpr std::int8_t kSkip = -1;     // Valid before the sweep
+  static constexpr std::int8_t kRefused = -2;  // the local planner would refuse the segment
+
+  template <class RoadmapT>
+  SegmentState block(RoadmapT& map, std::size_t i) noexcept {
+    blocked_ = edges_[i];
+    map.set_edge_state(blocked_, EdgeState::Invalid);
+    return state_ = SegmentState::Blocked;
+  }
+
+  Validity valid_;
+  Distance distance_;
+  std::int8_t* verified_ = nullptr;
+  std::array<EdgeId, N> edges_{};
+  std::array<NodeId, N> from_{}, to_{};
+  std::array<std::int8_t, N> depth_{};
+  std::size_t count_ = 0;
+  std::size_t at_ = 0;         // edge being sampled at this level
+  int level_ = 1;              // bisection level being sampled
+  std::int64_t index_ = 1;     // odd numerator at that level
+  int max_depth_ = 0;
+  EdgeId blocked_ = kNoEdge;
+  SegmentState state_ = SegmentState::Blocked;
+  std::int64_t checks_ = 0;
+};
+
+}  // namespace handplan
