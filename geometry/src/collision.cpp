@@ -4,6 +4,14 @@
 
 #include "ccd_support.hpp"
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#define HANDPLAN_SUPPORT_SIMD 1
+#elif defined(__aarch64__) && defined(__ARM_NEON)
+#include <arm_neon.h>
+#define HANDPLAN_SUPPORT_SIMD 1
+#endif
+
 namespace handplan {
 namespace {
 
@@ -77,7 +85,16 @@ int vertex_count(const Shape& shape) noexcept {
 
 void finalize_shape(Shape& shape) noexcept {
   shape.hull_radius = -1.0;
+  shape.soa_count = 0;
   if (shape.type != ShapeType::Convex) return;
+  const int n = vertex_count(shape);
+  for (int i = 0; i < n; ++i) {
+    const std::size_t k = static_cast<std::size_t>(i);
+    shape.soa_x[k] = shape.vertices[k].x();
+    shape.soa_y[k] = shape.vertices[k].y();
+    shape.soa_z[k] = shape.vertices[k].z();
+  }
+  shape.soa_count = n > 0 ? shape.vertex_count : 0;
   const BoundingSphere b = bounding_sphere(shape);
   shape.hull_center = b.center;
   shape.hull_radius = b.radius;
@@ -164,24 +181,68 @@ namespace {
 // Support height of the inflated shape along the unit world direction u:
 // max over the shape of x.u = max over the core of y.(R^T u) + t.u. Hulls
 // need only the largest dot product, not the vertex (a branch-free loop).
-double support_height(const PlacedShape& s, const Vec3& u) noexcept {
-  const Vec3 local = s.pose.R.transpose() * u;
-  double h = 0.0;
-  if (s.shape->type == ShapeType::Convex) {
-    const int n = vertex_count(*s.shape);
-    const double dx = local.x(), dy = local.y(), dz = local.z();
-    const Vec3* v = s.shape->vertices.data();
-    h = v[0].x() * dx + v[0].y() * dy + v[0].z() * dz;
+// The largest x*dx + y*dy + z*dz over the hull's n >= 1 vertices, each dot
+// product evaluated as ((x*dx + y*dy) + z*dz) in every branch (no FMA:
+// -ffp-contract=off), so the SIMD and scalar loops return the same value.
+double hull_max_dot(const Shape& shape, int n, double dx, double dy, double dz) noexcept {
+  if (shape.soa_count != shape.vertex_count) {  // not finalized: the vertices as stored
+    const Vec3* v = shape.vertices.data();
+    double h = v[0].x() * dx + v[0].y() * dy + v[0].z() * dz;
     for (int i = 1; i < n; ++i) {
       const double d = v[i].x() * dx + v[i].y() * dy + v[i].z() * dz;
       h = d > h ? d : h;
     }
+    return h;
+  }
+  const double* x = shape.soa_x.data();
+  const double* y = shape.soa_y.data();
+  const double* z = shape.soa_z.data();
+  double h = x[0] * dx + y[0] * dy + z[0] * dz;
+  int i = 1;
+#if defined(HANDPLAN_SUPPORT_SIMD)
+  if (n >= 3) {
+    double lanes[2];
+#if defined(__SSE2__)
+    const __m128d ux = _mm_set1_pd(dx), uy = _mm_set1_pd(dy), uz = _mm_set1_pd(dz);
+    __m128d best = _mm_set1_pd(h);
+    for (; i + 1 < n; i += 2) {
+      const __m128d d = _mm_add_pd(_mm_add_pd(_mm_mul_pd(_mm_loadu_pd(x + i), ux), _mm_mul_pd(_mm_loadu_pd(y + i), uy)),
+                                   _mm_mul_pd(_mm_loadu_pd(z + i), uz));
+      best = _mm_max_pd(best, d);
+    }
+    _mm_storeu_pd(lanes, best);
+#else
+    const float64x2_t ux = vdupq_n_f64(dx), uy = vdupq_n_f64(dy), uz = vdupq_n_f64(dz);
+    float64x2_t best = vdupq_n_f64(h);
+    for (; i + 1 < n; i += 2) {
+      const float64x2_t d = vaddq_f64(vaddq_f64(vmulq_f64(vld1q_f64(x + i), ux), vmulq_f64(vld1q_f64(y + i), uy)),
+                                      vmulq_f64(vld1q_f64(z + i), uz));
+      best = vmaxq_f64(best, d);
+    }
+    vst1q_f64(lanes, best);
+#endif
+    h = lanes[0] > lanes[1] ? lanes[0] : lanes[1];
+  }
+#endif
+  for (; i < n; ++i) {
+    const double d = x[i] * dx + y[i] * dy + z[i] * dz;
+    h = d > h ? d : h;
+  }
+  return h;
+}
+
+}  // namespace
+
+double support_height(const PlacedShape& s, const Vec3& u) noexcept {
+  const Vec3 local = s.pose.R.transpose() * u;
+  double h = 0.0;
+  if (s.shape->type == ShapeType::Convex) {
+    h = hull_max_dot(*s.shape, vertex_count(*s.shape), local.x(), local.y(), local.z());
   } else {
     h = detail::core_support(*s.shape, local).dot(local);
   }
   return h + s.pose.t.dot(u) + detail::core_radius(*s.shape) + s.margin;
 }
-}  // namespace
 
 bool separated_along(const PlacedShape& a, const PlacedShape& b, const Vec3& u, double band) noexcept {
   if (a.shape == nullptr || b.shape == nullptr) return false;

@@ -1015,3 +1015,44 @@ TEST_CASE("closed forms: margins, touching counts, the shape's local pose is not
   CHECK_FALSE(shapes_intersect({&empty, Pose{}, 1.0}, {&s1, Pose{}, 0.0}));
   CHECK_FALSE(shapes_intersect({nullptr, Pose{}, 1.0}, {&s1, Pose{}, 0.0}));
 }
+
+TEST_CASE("a hull's support height is the largest vertex dot product, finalized or not, bit for bit") {
+  // support_height reads a finalized hull's coordinate arrays two vertices at
+  // a time (SSE2 / NEON where built) and an unfinalized one's `vertices`; both
+  // must give the brute-force maximum of the dot products, evaluated the same
+  // way, for every vertex count (odd and even, 1 to kMaxHullVertices).
+  const int cases = handplan::test::sweep_count(2000);
+  Rng rng(handplan::test::sweep_seed(1) + 303);
+  int simd_counts = 0;
+  for (int c = 0; c < cases; ++c) {
+    CAPTURE(c);
+    Shape hull;
+    hull.type = ShapeType::Convex;
+    hull.vertex_count = 1 + c % kMaxHullVertices;
+    for (int i = 0; i < hull.vertex_count; ++i) {
+      hull.vertices[static_cast<std::size_t>(i)] = Vec3(uniform(rng, -0.03, 0.03), uniform(rng, -0.03, 0.03), uniform(rng, -0.03, 0.03));
+    }
+    Shape raw = hull;  // never finalized: soa_count 0
+    finalize_shape(hull);
+    REQUIRE(hull.soa_count == hull.vertex_count);
+    PlacedShape a{&hull, Pose{}, 0.0};
+    a.pose.R = random_rotation(rng);
+    a.pose.t = Vec3(uniform(rng, -1.0, 1.0), uniform(rng, -1.0, 1.0), uniform(rng, -1.0, 1.0));
+    a.margin = uniform(rng, 0.0, 0.005);
+    PlacedShape b = a;
+    b.shape = &raw;
+    const Vec3 u = random_unit(rng);
+    const Vec3 local = a.pose.R.transpose() * u;
+    double best = -1e300;
+    for (int i = 0; i < hull.vertex_count; ++i) {
+      const Vec3& v = hull.vertices[static_cast<std::size_t>(i)];
+      const double d = v.x() * local.x() + v.y() * local.y() + v.z() * local.z();
+      best = d > best ? d : best;
+    }
+    const double expected = best + a.pose.t.dot(u) + a.margin;
+    CHECK(support_height(a, u) == expected);
+    CHECK(support_height(b, u) == expected);
+    simd_counts += hull.vertex_count >= 3 ? 1 : 0;
+  }
+  CHECK(simd_counts > 0);
+}

@@ -36,6 +36,12 @@ struct Shape {
   // every call); radius < 0: not computed, derived on each call instead.
   Vec3 hull_center = Vec3::Zero();
   double hull_radius = -1.0;
+  // The hull's vertices again, one array per coordinate, also filled by
+  // finalize_shape(): the separating-axis proof's support loop reads them two
+  // at a time (SSE2 / NEON). soa_count != vertex_count: not filled, the loop
+  // reads `vertices` instead (same result, bit for bit).
+  int soa_count = 0;
+  std::array<double, kMaxHullVertices> soa_x{}, soa_y{}, soa_z{};
 };
 
 // Precomputes what the narrow phase derives from a shape's vertices. Call it
