@@ -339,6 +339,34 @@ TEST_CASE("PRM: lazy and paper mode build the same roadmap nodes and find equall
   CHECK(lazy->collision_checks < paper->collision_checks);
 }
 
+TEST_CASE("PRM: the lazy edge order changes the checks, not the plans (seeded sweep)") {
+  // docs/PLANNER.md, "Lazy edge order": each search ends at the shortest valid
+  // path of the roadmap whichever order checks the candidates' edges.
+  const auto scene = make_scene(SceneKind::Gap);
+  auto prm = make_planner<Prm>(*scene);
+  const int runs = test::sweep_count(10);
+  const std::uint64_t first_seed = test::sweep_seed(1);
+  int same = 0;
+  std::int64_t checks_ctf = 0, checks_ebe = 0;
+  for (int i = 0; i < runs; ++i) {
+    PlanRequest request = with_mode(request_for(SceneKind::Gap, first_seed + static_cast<std::uint64_t>(i)), EdgeMode::Lazy);
+    REQUIRE(request.params.lazy_order == LazyOrder::CoarseToFine);
+    const auto ctf = run(*prm, request);
+    check_solution(*scene, request, *ctf);
+    request.params.lazy_order = LazyOrder::EdgeByEdge;
+    const auto ebe = run(*prm, request);
+    bool equal = ctf->solved && ebe->solved && ctf->nodes == ebe->nodes && ctf->path.size() == ebe->path.size();
+    for (std::size_t k = 0; equal && k < ctf->path.size(); ++k) equal = (ctf->path[k].array() == ebe->path[k].array()).all();
+    same += equal ? 1 : 0;
+    checks_ctf += ctf->collision_checks;
+    checks_ebe += ebe->collision_checks;
+  }
+  MESSAGE("gap scene PRM: " << same << "/" << runs << " plans equal; checks " << checks_ctf << " coarse to fine, "
+                            << checks_ebe << " edge by edge");
+  CHECK(same == runs);
+  CHECK(checks_ctf <= checks_ebe);
+}
+
 TEST_CASE("impossible scene: NoPath at a node cap or the sample limit, BudgetExhausted at a check budget") {
   const auto scene = make_scene(SceneKind::Impossible);
   auto prm = make_planner<Prm>(*scene);

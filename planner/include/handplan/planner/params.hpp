@@ -17,7 +17,7 @@ enum class PmdOrdering : std::uint8_t {
 };
 
 // The order in which a lazy search checks a candidate path's edges
-// (docs/PLANNER.md, "Lazy edge order"); FIND PATH only.
+// (docs/PLANNER.md, "Lazy edge order"): FIND PATH and the full-space PRM.
 enum class LazyOrder : std::uint8_t {
   CoarseToFine,  // every edge's midpoint, then every edge's quarter points, ... (path_sweep.hpp)
   EdgeByEdge,    // each edge in full, from the start side (GraphSearch::lazy_astar's order)

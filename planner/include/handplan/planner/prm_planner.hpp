@@ -10,8 +10,10 @@
 // k_neighbors nearest earlier nodes within prm_radius (0: no radius) —
 //   EdgeMode::Paper  every edge checked by the local planner as it is added,
 //                    only free ones kept;
-//   EdgeMode::Lazy   edges added unchecked; GraphSearch::lazy_astar checks
-//                    those along candidate paths, one candidate at a time.
+//   EdgeMode::Lazy   edges added unchecked; those along candidate paths are
+//                    checked one candidate at a time, coarse to fine over the
+//                    path (path_sweep.hpp, as FIND PATH) or edge by edge
+//                    (GraphSearch::lazy_astar) per params.lazy_order.
 // Every prm_batch nodes, when start and goal share a component, search.
 // Stops: solved; node limit, sample limit or a full edge buffer (after one
 // last search); check budget; cancel. full_space.hpp gives the statuses.
@@ -21,6 +23,7 @@
 // static or allocate it once.
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <limits>
@@ -31,6 +34,7 @@
 #include "handplan/planner/nearest.hpp"
 #include "handplan/planner/params.hpp"
 #include "handplan/planner/path.hpp"
+#include "handplan/planner/path_sweep.hpp"
 #include "handplan/planner/plan_result.hpp"
 #include "handplan/planner/planning_space.hpp"
 #include "handplan/planner/query.hpp"
@@ -62,6 +66,17 @@ class PrmPlanner {
 
  private:
   using Local = LocalPlanner<CheckerValidity>;
+  // The sweep's validity: polls the budget and the cancel flag before each
+  // check (a refusal then ends the run; the edge it marked is not really invalid).
+  struct PollingValidity {
+    ConfigChecker* checker = nullptr;
+    const PlanRequest* request = nullptr;
+    Status* stop = nullptr;
+    bool operator()(const DofVector& x) const noexcept {
+      *stop = poll_stop(*checker, *request);
+      return *stop == Status::Ok && checker->valid(x);
+    }
+  };
 
   // Edges from node n to its nearest earlier nodes.
   Status connect_node(NodeId n, const PlanRequest& request, Local& local, DimensionReport& rep) noexcept;
@@ -76,6 +91,8 @@ class PrmPlanner {
   RejectionStats rejections_;
   DefaultNeighborList near_;
   DefaultNodePath node_path_;
+  PathSweep<static_cast<std::size_t>(kPathCapacity), PollingValidity> sweep_;
+  std::array<std::int8_t, MaxEdges> edge_levels_{};  // per edge: bisection levels verified free (path_sweep.hpp)
 };
 
 // ---- implementation ---------------------------------------------------------------
@@ -114,9 +131,27 @@ Status PrmPlanner<MaxNodes, MaxEdges>::search(NodeId start, NodeId goal, const P
     *found = r.status == Status::Ok && r.found;
     return r.status;
   }
-  // Lazy: one candidate path per call, so that the budget and the cancel flag
-  // are polled between edges without the search running on after a stop.
   Status stop = Status::Ok;
+  if (request.params.lazy_order == LazyOrder::CoarseToFine) {
+    sweep_.set_validity(PollingValidity{&checker_, &request, &stop});
+    for (;;) {
+      const SearchResult r = search_.astar(map_, start, goal, node_path_);
+      if (r.status != Status::Ok) return r.status;
+      if (!r.found) break;  // no candidate left
+      sweep_.begin(map_, node_path_, [this](NodeId n) noexcept { return search_.edge_into(n); },
+                   request.params.edge_resolution, edge_levels_.data());
+      const SegmentState swept = sweep_.advance(map_, 0);
+      if (stop != Status::Ok) return stop;
+      if (swept == SegmentState::Free) {
+        *found = true;
+        return Status::Ok;
+      }
+    }
+    map_.rebuild_components();
+    return Status::Ok;
+  }
+  // Edge by edge: one candidate path per call, so that the budget and the
+  // cancel flag are polled between edges without the search running on after a stop.
   auto edge_valid = [&](const DofVector& from, const DofVector& to) noexcept {
     stop = poll_stop(checker_, request);
     return stop == Status::Ok && local.check_segment(from, to, false);
@@ -149,6 +184,7 @@ Status PrmPlanner<MaxNodes, MaxEdges>::plan(const PlanRequest& request, PlanResu
   if (limit < 2) return result.status = Status::InvalidArgument;
   map_.clear();
   map_.set_max_nodes(limit);  // 2..MaxNodes on an empty roadmap: cannot fail
+  edge_levels_.fill(0);
   DofVector x_start, x_goal;
   Status st = begin_full_space_run(checker_, rejections_, rng_, request, result, x_start, x_goal);
   if (st != Status::Ok) return result.status = st;
