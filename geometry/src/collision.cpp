@@ -4,12 +4,31 @@
 
 #include "ccd_support.hpp"
 
+// Two doubles at a time for the hull support loop, where the target has them.
 #if defined(__SSE2__)
 #include <emmintrin.h>
 #define HANDPLAN_SUPPORT_SIMD 1
+namespace handplan::simd {
+using Pair = __m128d;
+inline Pair splat(double x) noexcept { return _mm_set1_pd(x); }
+inline Pair load(const double* p) noexcept { return _mm_loadu_pd(p); }
+inline Pair add(Pair a, Pair b) noexcept { return _mm_add_pd(a, b); }
+inline Pair mul(Pair a, Pair b) noexcept { return _mm_mul_pd(a, b); }
+inline Pair max(Pair a, Pair b) noexcept { return _mm_max_pd(a, b); }
+inline void store(double* p, Pair a) noexcept { _mm_storeu_pd(p, a); }
+}  // namespace handplan::simd
 #elif defined(__aarch64__) && defined(__ARM_NEON)
 #include <arm_neon.h>
 #define HANDPLAN_SUPPORT_SIMD 1
+namespace handplan::simd {
+using Pair = float64x2_t;
+inline Pair splat(double x) noexcept { return vdupq_n_f64(x); }
+inline Pair load(const double* p) noexcept { return vld1q_f64(p); }
+inline Pair add(Pair a, Pair b) noexcept { return vaddq_f64(a, b); }
+inline Pair mul(Pair a, Pair b) noexcept { return vmulq_f64(a, b); }
+inline Pair max(Pair a, Pair b) noexcept { return vmaxq_f64(a, b); }
+inline void store(double* p, Pair a) noexcept { vst1q_f64(p, a); }
+}  // namespace handplan::simd
 #endif
 
 namespace handplan {
@@ -201,26 +220,15 @@ double hull_max_dot(const Shape& shape, int n, double dx, double dy, double dz) 
   int i = 1;
 #if defined(HANDPLAN_SUPPORT_SIMD)
   if (n >= 3) {
+    namespace v = simd;
+    const v::Pair ux = v::splat(dx), uy = v::splat(dy), uz = v::splat(dz);
+    v::Pair best = v::splat(h);
+    for (; i + 1 < n; i += 2) {
+      const v::Pair d = v::add(v::add(v::mul(v::load(x + i), ux), v::mul(v::load(y + i), uy)), v::mul(v::load(z + i), uz));
+      best = v::max(best, d);
+    }
     double lanes[2];
-#if defined(__SSE2__)
-    const __m128d ux = _mm_set1_pd(dx), uy = _mm_set1_pd(dy), uz = _mm_set1_pd(dz);
-    __m128d best = _mm_set1_pd(h);
-    for (; i + 1 < n; i += 2) {
-      const __m128d d = _mm_add_pd(_mm_add_pd(_mm_mul_pd(_mm_loadu_pd(x + i), ux), _mm_mul_pd(_mm_loadu_pd(y + i), uy)),
-                                   _mm_mul_pd(_mm_loadu_pd(z + i), uz));
-      best = _mm_max_pd(best, d);
-    }
-    _mm_storeu_pd(lanes, best);
-#else
-    const float64x2_t ux = vdupq_n_f64(dx), uy = vdupq_n_f64(dy), uz = vdupq_n_f64(dz);
-    float64x2_t best = vdupq_n_f64(h);
-    for (; i + 1 < n; i += 2) {
-      const float64x2_t d = vaddq_f64(vaddq_f64(vmulq_f64(vld1q_f64(x + i), ux), vmulq_f64(vld1q_f64(y + i), uy)),
-                                      vmulq_f64(vld1q_f64(z + i), uz));
-      best = vmaxq_f64(best, d);
-    }
-    vst1q_f64(lanes, best);
-#endif
+    v::store(lanes, best);
     h = lanes[0] > lanes[1] ? lanes[0] : lanes[1];
   }
 #endif

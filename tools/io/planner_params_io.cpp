@@ -1,6 +1,25 @@
 #include "planner_params_io.hpp"
 
+#include <array>
+#include <string>
+#include <utility>
+
 namespace handplan::io {
+namespace {
+
+// A key naming one of an enum's values; absent: `current` stays.
+template <class E>
+E one_of(JsonObject& p, const std::string& key, E current, const std::array<std::pair<const char*, E>, 2>& names,
+         const char* expected) {
+  const char* fallback = names[0].second == current ? names[0].first : names[1].first;
+  const std::string value = p.string_or(key, fallback);
+  for (const auto& [name, e] : names) {
+    if (value == name) return e;
+  }
+  p.fail(key, expected);  // throws
+}
+
+}  // namespace
 
 void read_planner_block(JsonObject& p, PlannerParams& pp, bool* seed_given) {
   auto positive = [&](const std::string& key, double fallback) {
@@ -36,32 +55,13 @@ void read_planner_block(JsonObject& p, PlannerParams& pp, bool* seed_given) {
   if (pp.max_nodes < 0) p.fail("max_nodes", "a non-negative node cap (0: the compiled capacity)");
   pp.k_neighbors = static_cast<int>(positive_int("k_neighbors", pp.k_neighbors));
   pp.edge_resolution = positive("edge_resolution", pp.edge_resolution);
-  const std::string mode = p.string_or("mode", pp.mode == EdgeMode::Lazy ? "lazy" : "paper");
-  if (mode == "lazy") {
-    pp.mode = EdgeMode::Lazy;
-  } else if (mode == "paper") {
-    pp.mode = EdgeMode::Paper;
-  } else {
-    p.fail("mode", "\"paper\" or \"lazy\"");
-  }
-  const std::string lazy_order =
-      p.string_or("lazy_order", pp.lazy_order == LazyOrder::CoarseToFine ? "coarse_to_fine" : "edge_by_edge");
-  if (lazy_order == "coarse_to_fine") {
-    pp.lazy_order = LazyOrder::CoarseToFine;
-  } else if (lazy_order == "edge_by_edge") {
-    pp.lazy_order = LazyOrder::EdgeByEdge;
-  } else {
-    p.fail("lazy_order", "\"coarse_to_fine\" (every edge's midpoint first) or \"edge_by_edge\"");
-  }
-  const std::string ordering =
-      p.string_or("ordering", pp.ordering == PmdOrdering::ByProjection ? "projection" : "box_size");
-  if (ordering == "projection") {
-    pp.ordering = PmdOrdering::ByProjection;
-  } else if (ordering == "box_size") {
-    pp.ordering = PmdOrdering::ByBoxSize;
-  } else {
-    p.fail("ordering", "\"projection\" (the paper's |p·e_i| criterion) or \"box_size\"");
-  }
+  pp.mode = one_of(p, "mode", pp.mode, {{{"paper", EdgeMode::Paper}, {"lazy", EdgeMode::Lazy}}}, "\"paper\" or \"lazy\"");
+  pp.lazy_order = one_of(p, "lazy_order", pp.lazy_order,
+                         {{{"coarse_to_fine", LazyOrder::CoarseToFine}, {"edge_by_edge", LazyOrder::EdgeByEdge}}},
+                         "\"coarse_to_fine\" (every edge's midpoint first) or \"edge_by_edge\"");
+  pp.ordering = one_of(p, "ordering", pp.ordering,
+                       {{{"projection", PmdOrdering::ByProjection}, {"box_size", PmdOrdering::ByBoxSize}}},
+                       "\"projection\" (the paper's |p·e_i| criterion) or \"box_size\"");
   pp.smoothing = p.boolean_or("smoothing", pp.smoothing);
   pp.smoothing_attempts = static_cast<int>(p.integer_or("smoothing_attempts", pp.smoothing_attempts));
   // (integer_or takes a long: 32 bits on armhf; the value came from one or is 0.)
