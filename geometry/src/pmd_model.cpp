@@ -175,7 +175,7 @@ Status pmd_model_from_published(const PmdPublishedData& data, PmdModel& model, P
 }
 
 PmdHandMap sah_glove_hand_map() noexcept {
-  // Hand DOF (DESIGN.md order) -> glove coordinate; -1: held at its offset.
+  // Hand DOF (docs/FORMATS.md order) -> glove coordinate; -1: held at its offset.
   constexpr std::array<int, kHandDofs> kCoordinate = {
       0,   // thumb_rotation   = 1 - g0
       0,   // thumb_abduction  = g0

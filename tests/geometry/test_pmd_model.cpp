@@ -54,7 +54,7 @@ PmdPublishedData sah_published() {
   return d;
 }
 
-// Handplan's joint ranges (deg) of the 13 hand DOF, DESIGN.md's order.
+// Handplan's joint ranges (deg) of the 13 hand DOF, docs/FORMATS.md's order.
 struct Range {
   double lo, hi;
 };
@@ -178,11 +178,11 @@ TEST_CASE("SAH PMD model: half-sides are s/2 and the geometric decay between PMD
   MESSAGE("half-sides: " << m.half_side.transpose());
 }
 
-TEST_CASE("SAH PMD model: the mean posture matches DESIGN.md's worked check") {
+TEST_CASE("SAH PMD model: the mean posture matches docs/FORMATS.md's worked check") {
   const PmdModel m = built_sah();
   HandVector hand;
   hand_from_glove(m, m.mean, hand);
-  // DESIGN.md §3, rounded to 0.1°.
+  // docs/FORMATS.md (the 11-D glove model), rounded to 0.1°.
   const std::array<double, kHandDofs> expect = {62.5, -5.8, 25.2, 38.5, 1.6,  32.3, 39.0,
                                                 0.0,  30.9, 45.8, -0.3, 32.3, 40.9};
   for (int d = 0; d < kHandDofs; ++d) {

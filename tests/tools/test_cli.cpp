@@ -1,4 +1,4 @@
-// The handplan command's contract (DESIGN.md §3): exit codes, messages that
+// The handplan command's contract (docs/FORMATS.md): exit codes, messages that
 // name the problem, JSON on stdout only, validate accepting plan's own output.
 #include <doctest/doctest.h>
 

@@ -1,5 +1,5 @@
 // Subcommands of the handplan CLI. Each registers itself on the app and stores
-// its exit code (DESIGN.md §3: 0 success, 1 no path / in collision, 2 bad
+// its exit code (docs/FORMATS.md: 0 success, 1 no path / in collision, 2 bad
 // input, 3 a capacity exhausted).
 #pragma once
 

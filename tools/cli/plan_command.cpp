@@ -96,7 +96,7 @@ int run_plan(const PlanOptions& opt) {
 
 void add_plan_command(CLI::App& app) {
   auto opt = std::make_shared<PlanOptions>();
-  CLI::App* cmd = app.add_subcommand("plan", "Plan a scenario and print the result (DESIGN.md section 3)");
+  CLI::App* cmd = app.add_subcommand("plan", "Plan a scenario and print the result (formats: docs/FORMATS.md)");
   cmd->add_option("scenario", opt->scenario, "Scenario file (handplan-scenario/1 JSON)")->required();
   cmd->add_option("--planner", opt->planner, "pmd (the paper's FIND PATH), prm or rrtc (full-space baselines)")
       ->check(CLI::IsMember({"pmd", "prm", "rrtc"}));

@@ -1,4 +1,4 @@
-// Reading a "planner" block onto PlannerParams: a scenario's (DESIGN.md §3)
+// Reading a "planner" block onto PlannerParams: a scenario's (docs/FORMATS.md)
 // or a robot file's defaults (its own "planner" block, which a scenario's
 // block overrides key by key). Host only; throws LoadError naming the key.
 #pragma once

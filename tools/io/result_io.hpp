@@ -1,4 +1,4 @@
-// The CLI's result JSON (DESIGN.md §3): solved, status, dimension, nodes,
+// The CLI's result JSON (docs/FORMATS.md): solved, status, dimension, nodes,
 // edges, collision_checks, time_us, path_length, path (waypoints in the
 // scenario's angle unit; first and last exactly the scenario's start and goal
 // as given), plus diagnostics.

@@ -1,4 +1,4 @@
-// Loading scenario files ("handplan-scenario/1", DESIGN.md §3) into the core's
+// Loading scenario files ("handplan-scenario/1", docs/FORMATS.md) into the core's
 // structs: the robot, the scene, start and goal, the planner parameters.
 #pragma once
 

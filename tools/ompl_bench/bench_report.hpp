@@ -1,5 +1,5 @@
 // What handplan-ompl-bench makes of its runs: one summary row per (scenario,
-// planner) with `handplan bench --json`'s keys (DESIGN.md §3) plus a few, the
+// planner) with `handplan bench --json`'s keys (docs/FORMATS.md) plus a few, the
 // printed table, a CSV of every run, and a benchmark log in OMPL's format
 // (ompl::tools::Benchmark::saveResultsToStream's layout, as
 // ompl_benchmark_statistics.py reads it into a database for Planner Arena).

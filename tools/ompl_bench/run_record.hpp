@@ -28,7 +28,7 @@ struct RunRecord {
   double simplify_us = kNaN;     // OMPL: the shortcutting (part of time_us)
   std::int64_t checks = 0;      // configuration validity checks
   double nodes = 0.0;           // roadmap / tree vertices
-  double path_length = kNaN;     // normalized joint units (DESIGN.md's path_length)
+  double path_length = kNaN;     // normalized joint units (path_length, docs/FORMATS.md)
   double dimension = kNaN;       // pmd: the j that solved it
   double naturalness_mean = kNaN;
   double naturalness_max = kNaN;

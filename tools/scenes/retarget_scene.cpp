@@ -1,7 +1,7 @@
 // retarget_scene: the same task for another arm carrying the same hand. The
 // new robot's base is placed at --base-xyz in the base scenario's world; the
 // scene is moved into the new robot's frame (the robot's base frame is the
-// world frame, DESIGN.md §3) and the new arm's start and goal are found by
+// world frame, docs/FORMATS.md) and the new arm's start and goal are found by
 // numerical inverse kinematics so that the palm frame has exactly the pose it
 // has in the base scenario (docs/SCENARIOS.md: tx90-scenario1/2 from the
 // paper's scenes). The hand postures are kept as written.

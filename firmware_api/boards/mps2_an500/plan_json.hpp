@@ -1,4 +1,4 @@
-// The result of one plan as `handplan plan --json` prints it (DESIGN.md §3 and
+// The result of one plan as `handplan plan --json` prints it (docs/FORMATS.md and
 // tools/io/result_io.cpp: the same keys, values and waypoint conversion), for
 // an embedded scenario, written with the heap-free JsonWriter. It takes what
 // the C firmware API reports (handplan_get_plan_info, handplan_get_path), and

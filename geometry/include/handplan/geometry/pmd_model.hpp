@@ -100,14 +100,14 @@ struct PmdBuildReport {
 Status pmd_model_from_published(const PmdPublishedData& data, PmdModel& model,
                                 PmdBuildReport* report = nullptr) noexcept;
 
-// ---- the SAH 11-D glove model (3DOFCy_RHand_5PMD.rob, DESIGN.md §3) -------------
+// ---- the SAH 11-D glove model (3DOFCy_RHand_5PMD.rob, docs/FORMATS.md) --------
 // Glove coordinates, in order: Thumb (= Thumb-Base), T-Prox, T-Med, I-Base,
 // I-Prox, I-Med, M-Prox, M-Med, R-Base, R-Prox, R-Med. In handplan's convention
 // coordinate 0 is thumb_abduction's normalized value and thumb_rotation = 1 - it;
 // middle_abduction is held at 0.5; distal joints follow medial ones outside this map.
 inline constexpr int kSahGloveDims = 11;
 
-// The SAH glove map (glove coordinate -> 13 hand DOF, DESIGN.md's DOF order).
+// The SAH glove map (glove coordinate -> 13 hand DOF, docs/FORMATS.md's DOF order).
 PmdHandMap sah_glove_hand_map() noexcept;
 // Which glove coordinates Kautham counts opposite (all flexion ones); entries
 // beyond kSahGloveDims are false.

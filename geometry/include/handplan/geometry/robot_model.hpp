@@ -18,7 +18,7 @@ namespace handplan {
 using Name = FixedName<kNameLength>;
 
 // One degree of freedom of the configuration vector (arm joints in chain order,
-// then the 13 hand DOF in DESIGN.md's order). Range in radians.
+// then the 13 hand DOF in docs/FORMATS.md's order). Range in radians.
 struct DofModel {
   Name name;
   double lower = 0.0;

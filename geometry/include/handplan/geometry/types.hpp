@@ -38,7 +38,7 @@ inline double rad_to_deg(double rad) noexcept { return rad * (180.0 / M_PI); }
 inline Mat3 axis_angle(const Vec3& axis, double angle) noexcept {
   return Eigen::AngleAxisd(angle, axis.normalized()).toRotationMatrix();
 }
-// Roll-pitch-yaw as DESIGN.md fixes it: R = Rz(yaw) * Ry(pitch) * Rx(roll).
+// Roll-pitch-yaw as docs/FORMATS.md defines it: R = Rz(yaw) * Ry(pitch) * Rx(roll).
 inline Mat3 rpy(double roll, double pitch, double yaw) noexcept {
   return (Eigen::AngleAxisd(yaw, Vec3::UnitZ()) * Eigen::AngleAxisd(pitch, Vec3::UnitY()) *
           Eigen::AngleAxisd(roll, Vec3::UnitX()))

@@ -1,7 +1,7 @@
 // The Schunk Anthropomorphic Hand's structure: a thumb with an extra base
 // joint (thumb_rotation, in the palm) and three fingers (index, middle, ring);
 // 13 actuated DOF, 17 joints: each finger's distal joint follows its medial
-// joint 1:1. DOF order as DESIGN.md fixes it (the planner's hand order).
+// joint 1:1. DOF order as docs/FORMATS.md defines it (the planner's hand order).
 #pragma once
 
 #include <array>

@@ -20,7 +20,7 @@
 
 namespace handplan {
 
-// Two keys of the ordering closer than this count as equal (DESIGN.md: 1e-9).
+// Two keys of the ordering closer than this count as equal (docs/HAND_MOTION.md: 1e-9).
 inline constexpr double kPmdOrderTieTolerance = 1e-9;
 // Start and goal closer than this (max abs glove coordinate) are one posture.
 inline constexpr double kHandMotionSamePosture = 1e-12;

@@ -33,7 +33,7 @@ class PlanningSpace {
   // offending DOF index in *bad_dof) / InvalidArgument for NaN or infinities.
   Status from_joints(const DofVector& q, DofVector& x, int* bad_dof = nullptr) const noexcept;
   // Length of the segment a-b in normalized joint units over the arm joints and
-  // the 13 hand DOF (DESIGN.md's path_length).
+  // the 13 hand DOF (path_length, docs/FORMATS.md).
   double joint_distance(const DofVector& a, const DofVector& b) const noexcept;
 
  private:

@@ -33,7 +33,7 @@ struct CheckerValidity {
   bool operator()(const DofVector& x) const noexcept { return checker->valid(x); }
 };
 
-// Fills result.path_length (DESIGN.md's metric: normalized joint units over
+// Fills result.path_length (docs/FORMATS.md's metric: normalized joint units over
 // the arm joints and the 13 hand DOF).
 void measure_path(const ConfigChecker& checker, PlanResult& result) noexcept;
 

@@ -1,5 +1,5 @@
 // Seeded sensor noise for the SIL mock. sim/ may depend on hal/ and geometry/
-// only (DESIGN.md), so it cannot use the planner's handplan::Rng: this is a
+// only (docs/ARCHITECTURE.md), so it cannot use the planner's handplan::Rng: this is a
 // separate, smaller generator (splitmix64, Steele/Lea/Flood) with normal
 // deviates by the Box-Muller transform. Same seed, same sequence, bit for bit
 // on one platform (libm's log/cos/sin differ between platforms).
