@@ -47,6 +47,10 @@ std::uint64_t proof_fingerprint(const RobotModel& r) noexcept {
   for (int i = 0; i < r.frame_count; ++i) {
     const FrameModel& m = r.frames[static_cast<std::size_t>(i)];
     f.num(m.parent);
+    f.num(static_cast<int>(m.kind));
+    f.pose(m.origin);
+    f.vec(m.axis);
+    f.num(static_cast<int>(m.joint));
     f.pose(m.pre);
     f.num(m.alpha);
     f.num(m.a);
@@ -154,6 +158,7 @@ Status CollisionWorld::init(const RobotModel* robot, const Scene* scene) noexcep
     t.fixed = f.dof < 0;
     if (t.fixed) t.local = frame_local_pose(f, 0.0);
   }
+  if (const Status st = bind_batch(); st != Status::Ok) return st;
   const std::uint64_t fingerprint = proof_fingerprint(*robot);
   if (proof_valid_ && fingerprint == proof_fingerprint_) return set_scene(scene);
   proof_valid_ = false;
@@ -407,6 +412,8 @@ void CollisionWorld::forward(const DofVector& q, FramePoses& out) const noexcept
     Pose local;
     if (c.fixed) {
       local = c.local;
+    } else if (f.kind == FrameKind::Joint) {
+      local = frame_local_pose(f, q[f.dof]);
     } else {
       const double theta = f.theta + f.sign * f.ratio * q[f.dof];
       const double ct = std::cos(theta), st = std::sin(theta);

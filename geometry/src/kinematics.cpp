@@ -4,9 +4,29 @@
 
 namespace handplan {
 
+namespace {
+
+// The joint value's effect: theta + sign * ratio * q (the offset alone for a fixed frame).
+double joint_position(const FrameModel& f, double q) noexcept {
+  return f.theta + (f.dof >= 0 ? f.sign * f.ratio * q : 0.0);
+}
+
+}  // namespace
+
 Pose frame_local_pose(const FrameModel& f, double q) noexcept {
+  if (f.kind == FrameKind::Joint) {
+    if (f.dof < 0) return f.origin;
+    const double x = joint_position(f, q);
+    Pose motion;
+    if (f.joint == JointType::Revolute) {
+      motion.R = axis_angle(f.axis, x);
+    } else {
+      motion.t = f.axis * x;
+    }
+    return f.origin * motion;
+  }
   // Modified DH (Craig): RotX(alpha) TransX(a) RotZ(theta) TransZ(d).
-  const double theta = f.theta + (f.dof >= 0 ? f.sign * f.ratio * q : 0.0);
+  const double theta = joint_position(f, q);
   const double ca = std::cos(f.alpha), sa = std::sin(f.alpha);
   const double ct = std::cos(theta), st = std::sin(theta);
   Pose dh;

@@ -74,6 +74,47 @@ struct FrameConst {
 
 FrameConst frame_const(const FrameModel& f) noexcept;
 
+// Widened outward by `rel` of the magnitude plus an absolute floor (rounding).
+Iv widen(Iv x, double rel) noexcept {
+  const double m = std::abs(x.lo) > std::abs(x.hi) ? std::abs(x.lo) : std::abs(x.hi);
+  const double w = rel * (1.0 + m);
+  return Iv{x.lo - w, x.hi + w};
+}
+
+// A general joint's pose in its parent for every motion x in [x0, x1]:
+// origin * Rot(u, x) with Rot(u, x) = u u^T + cos x (I - u u^T) + sin x [u]x
+// entry by entry (revolute), or origin * Trans(u x) (prismatic).
+IvPose joint_iv(const FrameConst& c, double x0, double x1) noexcept {
+  const FrameModel& f = *c.f;
+  const Vec3 u = f.axis.normalized();
+  IvPose m = IvPose::identity();
+  if (f.joint == JointType::Revolute) {
+    const Iv cx = cos_iv(x0, x1), sx = sin_iv(x0, x1);
+    const double k[3][3] = {{0.0, -u.z(), u.y()}, {u.z(), 0.0, -u.x()}, {-u.y(), u.x(), 0.0}};
+    for (std::size_t i = 0; i < 3; ++i) {
+      for (std::size_t j = 0; j < 3; ++j) {
+        const auto ii = static_cast<Eigen::Index>(i), jj = static_cast<Eigen::Index>(j);
+        const double uu = u[ii] * u[jj];
+        m.R[i][j] = widen(point(uu) + (((i == j) ? 1.0 : 0.0) - uu) * cx + k[i][j] * sx, 1e-14);
+      }
+    }
+  } else {
+    for (std::size_t i = 0; i < 3; ++i) m.t[i] = widen(u[static_cast<Eigen::Index>(i)] * Iv{x0, x1}, 1e-14);
+  }
+  IvPose origin;
+  for (std::size_t i = 0; i < 3; ++i) {
+    const auto ii = static_cast<Eigen::Index>(i);
+    for (std::size_t j = 0; j < 3; ++j) origin.R[i][j] = point(f.origin.R(ii, static_cast<Eigen::Index>(j)));
+    origin.t[i] = point(f.origin.t[ii]);
+  }
+  IvPose p = compose(origin, m);
+  for (std::size_t i = 0; i < 3; ++i) {
+    for (std::size_t j = 0; j < 3; ++j) p.R[i][j] = widen(p.R[i][j], 1e-14);
+    p.t[i] = widen(p.t[i], 1e-14);
+  }
+  return p;
+}
+
 // The frame's pose in its parent for every joint value in [ql, qh]
 // (frame_local_pose's formula, entry by entry).
 IvPose local_iv(const FrameConst& c, double ql, double qh) noexcept {
@@ -87,6 +128,7 @@ IvPose local_iv(const FrameConst& c, double ql, double qh) noexcept {
     th0 = th1;
     th1 = tmp;
   }
+  if (f.kind == FrameKind::Joint) return joint_iv(c, th0, th1);
   const Iv ct = cos_iv(th0, th1), st = sin_iv(th0, th1);
   const double ca = c.ca, sa = c.sa;
   const Iv dh[3][3] = {{ct, -1.0 * st, point(0.0)}, {ca * st, ca * ct, point(-sa)}, {sa * st, sa * ct, point(ca)}};
@@ -101,6 +143,17 @@ IvPose local_iv(const FrameConst& c, double ql, double qh) noexcept {
   return p;
 }
 
+// A fixed general frame: its origin, widened for rounding.
+IvPose joint_iv_fixed(const FrameModel& f) noexcept {
+  IvPose p;
+  for (std::size_t i = 0; i < 3; ++i) {
+    const auto ii = static_cast<Eigen::Index>(i);
+    for (std::size_t j = 0; j < 3; ++j) p.R[i][j] = widen(point(f.origin.R(ii, static_cast<Eigen::Index>(j))), 1e-15);
+    p.t[i] = widen(point(f.origin.t[ii]), 1e-15);
+  }
+  return p;
+}
+
 FrameConst frame_const(const FrameModel& f) noexcept {
   FrameConst c;
   c.f = &f;
@@ -111,6 +164,10 @@ FrameConst frame_const(const FrameModel& f) noexcept {
     // Widened: pre.apply rounds.
     const double ti = t[static_cast<Eigen::Index>(i)];
     c.t[i] = Iv{ti - 1e-15 * (1.0 + std::abs(ti)), ti + 1e-15 * (1.0 + std::abs(ti))};
+  }
+  if (f.kind == FrameKind::Joint) {
+    if (f.dof < 0) c.fixed = joint_iv_fixed(f);
+    return c;
   }
   if (f.dof < 0) {
     FrameModel moving = f;
@@ -180,8 +237,12 @@ Pose chain_pose_at(const Chain& c, const std::array<double, kMaxDofs>& q, const 
   for (int k = 0; k < c.count; ++k) {
     const FrameConst& fc = c.consts[static_cast<std::size_t>(k)];
     const FrameModel& f = *fc.f;
-    const double theta =
-        f.theta + (f.dof >= 0 ? f.sign * f.ratio * q[static_cast<std::size_t>(slot[static_cast<std::size_t>(f.dof)])] : 0.0);
+    const double q_f = f.dof >= 0 ? q[static_cast<std::size_t>(slot[static_cast<std::size_t>(f.dof)])] : 0.0;
+    if (f.kind == FrameKind::Joint) {
+      p = p * frame_local_pose(f, q_f);
+      continue;
+    }
+    const double theta = f.theta + (f.dof >= 0 ? f.sign * f.ratio * q_f : 0.0);
     const double ct = std::cos(theta), st = std::sin(theta);
     Pose dh;
     dh.R << ct, -st, 0.0, st * fc.ca, ct * fc.ca, -fc.sa, st * fc.sa, ct * fc.sa, fc.ca;

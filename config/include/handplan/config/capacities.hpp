@@ -38,4 +38,10 @@ inline constexpr int kRoadmapEdges = 32768;   // roadmap edges (8 per node on av
 inline constexpr int kPathCapacity = 512;     // waypoints (or node ids) of one path
 inline constexpr int kNearestCapacity = 32;   // neighbours one k-nearest query returns
 
+// ---- batched checks -------------------------------------------------------------
+// Configurations one batched check evaluates together (a multiple of every
+// SIMD width: 4 with AVX, 2 with SSE2 / NEON, 1 scalar). A raked edge check
+// takes this many of its points per round (docs/COLLISION.md, "Batched checks").
+inline constexpr int kBatchLanes = 8;
+
 }  // namespace handplan

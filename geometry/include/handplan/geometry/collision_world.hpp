@@ -14,6 +14,7 @@
 
 #include "handplan/config/capacities.hpp"
 #include "handplan/config/status.hpp"
+#include "handplan/geometry/batch_kinematics.hpp"
 #include "handplan/geometry/collision.hpp"
 #include "handplan/geometry/kinematics.hpp"
 #include "handplan/geometry/robot_model.hpp"
@@ -43,6 +44,26 @@ struct Contact {
 struct ShapePair {
   std::int16_t a = -1;
   std::int16_t b = -1;
+};
+
+// How far a batched check goes (CollisionWorld::batch_free).
+enum class BatchMode : std::uint8_t {
+  AnyCollision,  // stop at the first lane proven colliding (an edge check)
+  EveryLane,     // a verdict and first contact for every lane (a batch of samples)
+};
+
+// What a batched check found. Every lane in use was evaluated (its forward
+// kinematics and broad phase computed) and counts as one check.
+struct BatchResult {
+  int evaluated = 0;
+  std::uint32_t colliding = 0;                 // bit i: lane i collides
+  std::array<Contact, kBatchLanes> contact{};  // per colliding lane: its first contact
+  int first_colliding() const noexcept {
+    for (int i = 0; i < kBatchLanes; ++i) {
+      if ((colliding >> i) & 1u) return i;
+    }
+    return -1;
+  }
 };
 
 class CollisionWorld {
@@ -79,6 +100,19 @@ class CollisionWorld {
   // parts of each frame's pose computed once at init.
   void forward(const DofVector& q, FramePoses& out) const noexcept;
 
+  // Batched: the lanes [0, batch.count) of `batch` at once, structure of
+  // arrays and SIMD from forward kinematics through the broad phase, the
+  // exact narrow phase per lane for the pairs the bounds cannot decide
+  // (docs/COLLISION.md, "Batched checks"). The verdicts and first contacts
+  // are config_free's wherever a pair is farther than ~1e-9 m from contact
+  // (the poses differ from config_free's by rounding: simd::sincos, the
+  // rewritten tree). Lanes outside the joint ranges take config_free. The
+  // rows of the lanes past `count` in the last SIMD group are overwritten
+  // (padding). skip_hand_self, bit i: lane i's hand self pairs are known free.
+  void batch_free(JointBatch& batch, BatchMode mode, std::uint32_t skip_hand_self, BatchResult& out) noexcept;
+  // One configuration through the batched path (a batch of one lane).
+  bool config_free_batched(const DofVector& q, Contact* contact = nullptr) noexcept;
+
   // First frame index of the hand (the palm's first child); frames before it
   // depend on the arm DOF only.
   int first_hand_frame() const noexcept { return first_hand_frame_; }
@@ -109,6 +143,14 @@ class CollisionWorld {
   // separating axis is tried first (the hint, then the line of centres).
   bool narrow_intersect(const PlacedShape& a, const Vec3& centre_a, const PlacedShape& b, const Vec3& centre_b,
                         AxisHint* hint) noexcept;
+  // Batched stages (collision_batch.cpp).
+  Status bind_batch() noexcept;
+  void place_lanes(int lanes) noexcept;
+  PlacedShape placed_lane(int shape, int lane, double margin) const noexcept;
+  // A stage over pairs; returns true when the check is over (AnyCollision found one).
+  bool scene_lanes(int lanes, std::uint32_t& open, BatchMode mode, BatchResult& out) noexcept;
+  bool self_lanes(const ShapePair* pairs, int count, AxisHint* hints, int lanes, std::uint32_t open_mask,
+                  std::uint32_t& open, BatchMode mode, BatchResult& out) noexcept;
   bool hand_self_placed(Contact* contact, bool in_ranges) noexcept;
   bool arm_self_placed(Contact* contact, bool in_ranges) noexcept;
   bool scene_placed(Contact* contact) noexcept;
@@ -151,6 +193,19 @@ class CollisionWorld {
   std::array<Vec3, kMaxRobotShapes> box_lo_{}, box_hi_{};          // world boxes of the bound capsules
   std::array<Vec3, kMaxObstacles> world_lo_{}, world_hi_{};        // world boxes of the obstacles
   FramePoses poses_;
+  // Batched checks: the rewritten tree, each shape's pose and bound capsule
+  // in its frame's internal frame, and per lane the frames' internal world
+  // poses and each bound capsule's ends and world box.
+  BatchKinematics batch_kin_;
+  std::array<Pose, kMaxRobotShapes> batch_local_{};
+  std::array<bool, kMaxRobotShapes> batch_local_identity_{};
+  std::array<Vec3, kMaxRobotShapes> batch_p0_{}, batch_p1_{};
+  struct CapsuleLanes {
+    alignas(32) std::array<LaneRow, 12> m{};  // rows: p0 xyz, p1 xyz, box lo xyz, box hi xyz
+  };
+  std::array<PoseLanes, kMaxFrames> frame_lanes_{};
+  std::array<CapsuleLanes, kMaxRobotShapes> capsule_lanes_{};
+  JointBatch single_;  // config_free_batched's batch of one
 };
 
 // Is frame `f` the frame `root` or one of its descendants?

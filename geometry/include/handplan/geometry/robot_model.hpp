@@ -1,5 +1,7 @@
-// The robot description the core works on: a kinematic tree in modified
-// Denavit-Hartenberg form (Craig's convention, as Kautham's models), the joint
+// The robot description the core works on: a kinematic tree whose frames are
+// modified Denavit-Hartenberg frames (Craig's convention, as Kautham's models)
+// or general joints (a fixed origin, then a revolute or prismatic axis, as
+// URDF's), the joint
 // ranges in handplan's sign convention, the collision shapes per link, the
 // self-collision exemptions and the hand's PMD model. Filled on the host from
 // config/robots/*.json (tools/io), or at build time for firmware images.
@@ -25,19 +27,37 @@ struct DofModel {
   double upper = 0.0;
 };
 
-// One kinematic frame ("link"). Its pose in the parent frame is
-//   pre * RotX(alpha) * TransX(a) * RotZ(theta + sign * ratio * q[dof]) * TransZ(d)
+// How a frame's pose in its parent is built.
+enum class FrameKind : std::uint8_t {
+  // Modified Denavit-Hartenberg (Craig), as Kautham's models:
+  //   pre * RotX(alpha) * TransX(a) * RotZ(theta + sign * ratio * q[dof]) * TransZ(d)
+  Dh,
+  // A general joint, as URDF's: a fixed origin transform, then the joint's motion
+  // along a unit axis of the frame it lands in:
+  //   revolute:  origin * Rot(axis, theta + sign * ratio * q[dof])
+  //   prismatic: origin * Trans(axis * (theta + sign * ratio * q[dof]))
+  // (theta: the joint's offset, 0 for URDF joints); dof = -1: origin alone.
+  Joint,
+};
+
+enum class JointType : std::uint8_t { Revolute, Prismatic };
+
+// One kinematic frame ("link"), its pose in the parent frame given by `kind`,
 // with q in handplan's convention (flexion and thumb rotation positive, the
 // opposite of Kautham's: sign = -1 there). dof = -1 for a fixed frame; a
 // coupled joint (distal follows medial 1:1) names its driver's dof with ratio 1.
 struct FrameModel {
   Name name;
   int parent = -1;        // frame index, -1 = robot base (world)
-  Pose pre;               // Kautham's PreTrans (identity when absent)
-  double alpha = 0.0;     // rad
-  double a = 0.0;         // m
-  double theta = 0.0;     // rad
-  double d = 0.0;         // m
+  FrameKind kind = FrameKind::Dh;
+  Pose pre;               // Dh: Kautham's PreTrans (identity when absent)
+  double alpha = 0.0;     // Dh: rad
+  double a = 0.0;         // Dh: m
+  double theta = 0.0;     // rad (prismatic Joint: m): the joint's offset
+  double d = 0.0;         // Dh: m
+  Pose origin;            // Joint: the fixed transform before the motion
+  Vec3 axis = Vec3::UnitZ();  // Joint: unit axis, in the frame after `origin`
+  JointType joint = JointType::Revolute;  // Joint
   int dof = -1;
   double sign = 1.0;
   double ratio = 1.0;
