@@ -2,6 +2,9 @@
 # -ffp-contract=off everywhere: no fused multiply-add reassociation, so host and
 # cross builds differ only where libm or vectorized reductions do.
 add_compile_options(-ffp-contract=off)
+if(HANDPLAN_HOST_ISA STREQUAL "avx2")
+  add_compile_options(-mavx2)
+endif()
 
 if(HANDPLAN_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)

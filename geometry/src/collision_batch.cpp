@@ -66,6 +66,91 @@ Lanes segment_segment_sq(const V3& p0, const V3& p1, const V3& q0, const V3& q1)
   return simd::select(interior, simd::min(best, dot(gap, gap)), best);
 }
 
+// A shape's world pose over one SIMD group of lanes.
+struct GroupPose {
+  Lanes r[9];  // row by row
+  Lanes t[3];
+};
+
+GroupPose constant_pose(const Pose& p) noexcept {
+  GroupPose g;
+  for (int k = 0; k < 9; ++k) g.r[k] = splat(p.R(k / 3, k % 3));
+  for (int k = 0; k < 3; ++k) g.t[k] = splat(p.t[k]);
+  return g;
+}
+
+// frame * local for the group's lanes (frame from its lane rows).
+GroupPose lane_pose(const PoseLanes& frame, int g, const Pose& local, bool local_identity) noexcept {
+  GroupPose f;
+  for (int k = 0; k < 9; ++k) f.r[k] = ld(frame.m[static_cast<std::size_t>(k)], g);
+  for (int k = 0; k < 3; ++k) f.t[k] = ld(frame.m[static_cast<std::size_t>(9 + k)], g);
+  if (local_identity) return f;
+  GroupPose out;
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) {
+      out.r[3 * i + j] = (f.r[3 * i] * splat(local.R(0, j)) + f.r[3 * i + 1] * splat(local.R(1, j))) +
+                         f.r[3 * i + 2] * splat(local.R(2, j));
+    }
+    out.t[i] = ((f.r[3 * i] * splat(local.t[0]) + f.r[3 * i + 1] * splat(local.t[1])) + f.r[3 * i + 2] * splat(local.t[2])) +
+               f.t[i];
+  }
+  return out;
+}
+
+// The largest x.d over the shape's core (its own frame; d per lane, not unit):
+// detail::core_support's point, dotted with d, for each lane.
+Lanes core_height(const Shape& s, const V3& d) noexcept {
+  switch (s.type) {
+    case ShapeType::Sphere: return splat(0.0);
+    case ShapeType::Capsule: return simd::abs(d.z) * splat(s.half_length);
+    case ShapeType::Cylinder:
+      return simd::abs(d.z) * splat(s.half_length) + splat(s.radius) * simd::sqrt(d.x * d.x + d.y * d.y);
+    case ShapeType::Box:
+      return (simd::abs(d.x) * splat(s.half_extents.x()) + simd::abs(d.y) * splat(s.half_extents.y())) +
+             simd::abs(d.z) * splat(s.half_extents.z());
+    case ShapeType::Convex: {
+      const int n = s.vertex_count < kMaxHullVertices ? s.vertex_count : kMaxHullVertices;
+      if (s.soa_count == s.vertex_count) {
+        const double* x = s.soa_x.data();
+        const double* y = s.soa_y.data();
+        const double* z = s.soa_z.data();
+        Lanes h = (splat(x[0]) * d.x + splat(y[0]) * d.y) + splat(z[0]) * d.z;
+        for (int i = 1; i < n; ++i) h = simd::max(h, (splat(x[i]) * d.x + splat(y[i]) * d.y) + splat(z[i]) * d.z);
+        return h;
+      }
+      const Vec3* v = s.vertices.data();
+      Lanes h = (splat(v[0].x()) * d.x + splat(v[0].y()) * d.y) + splat(v[0].z()) * d.z;
+      for (int i = 1; i < n; ++i) h = simd::max(h, (splat(v[i].x()) * d.x + splat(v[i].y()) * d.y) + splat(v[i].z()) * d.z);
+      return h;
+    }
+  }
+  return splat(0.0);
+}
+
+// The support height of the placed, inflated shape along the unit world
+// direction u, per lane (collision.cpp's support_height).
+Lanes support_lanes(const Shape& s, const GroupPose& p, const V3& u, double margin) noexcept {
+  const V3 d{(p.r[0] * u.x + p.r[3] * u.y) + p.r[6] * u.z, (p.r[1] * u.x + p.r[4] * u.y) + p.r[7] * u.z,
+             (p.r[2] * u.x + p.r[5] * u.y) + p.r[8] * u.z};
+  const double core_radius = s.type == ShapeType::Sphere || s.type == ShapeType::Capsule ? s.radius : 0.0;
+  return (core_height(s, d) + dot(V3{p.t[0], p.t[1], p.t[2]}, u)) + splat(core_radius + margin);
+}
+
+// Lanes in which u (unit, from a towards b) separates the inflated shapes by
+// more than `band_reach` (separated_along's test).
+Mask separated_lanes(const Shape& sa, const GroupPose& pa, double ma, const Shape& sb, const GroupPose& pb, double mb,
+                     const V3& u, double band_reach) noexcept {
+  const V3 minus_u{splat(0.0) - u.x, splat(0.0) - u.y, splat(0.0) - u.z};
+  const Lanes gap = splat(0.0) - (support_lanes(sa, pa, u, ma) + support_lanes(sb, pb, minus_u, mb));
+  return gap > splat(band_reach);
+}
+
+V3 apply(const GroupPose& p, const Vec3& x) noexcept {
+  return {((p.r[0] * splat(x.x()) + p.r[1] * splat(x.y())) + p.r[2] * splat(x.z())) + p.t[0],
+          ((p.r[3] * splat(x.x()) + p.r[4] * splat(x.y())) + p.r[5] * splat(x.z())) + p.t[1],
+          ((p.r[6] * splat(x.x()) + p.r[7] * splat(x.y())) + p.r[8] * splat(x.z())) + p.t[2]};
+}
+
 }  // namespace
 
 Status CollisionWorld::bind_batch() noexcept {
@@ -79,6 +164,12 @@ Status CollisionWorld::bind_batch() noexcept {
     batch_local_identity_[i] = batch_local_[i].R == Mat3::Identity() && batch_local_[i].t == Vec3::Zero();
     batch_p0_[i] = post.apply(rs.bound_p0);
     batch_p1_[i] = post.apply(rs.bound_p1);
+  }
+  subtree_shapes_.fill(false);
+  for (int a = 0; a < robot_->shape_count; ++a) {
+    for (int f = robot_->shapes[static_cast<std::size_t>(a)].frame; f >= 0; f = robot_->frames[static_cast<std::size_t>(f)].parent) {
+      subtree_shapes_[static_cast<std::size_t>(f)] = true;
+    }
   }
   return Status::Ok;
 }
@@ -115,21 +206,190 @@ PlacedShape CollisionWorld::placed_lane(int shape, int lane, double margin) cons
   return PlacedShape{&rs.shape, batch_local_identity_[i] ? frame : frame * batch_local_[i], margin};
 }
 
+// The lanes of `lanes` in which the unit world direction u (from a towards b)
+// proves the pair apart (separated_along's test, all lanes at once).
+std::uint32_t CollisionWorld::axis_proves_apart(const NarrowPair& p, std::uint32_t lanes, const Vec3& u) const noexcept {
+  std::uint32_t proven = 0;
+  const V3 unit = splat3(u);
+  for (int g = 0; g < kBatchLanes; g += W) {
+    const std::uint32_t group = (lanes >> g) & simd::kAllLanes;
+    if (group == 0) continue;
+    const GroupPose pa = lane_pose(*p.frame_a, g, batch_local_[p.ia], batch_local_identity_[p.ia]);
+    const GroupPose pb = p.scene ? constant_pose(p.sb->local)
+                                 : lane_pose(*p.frame_b, g, batch_local_[p.ib], batch_local_identity_[p.ib]);
+    proven |= (simd::bits(separated_lanes(*p.sa, pa, p.ma, *p.sb, pb, 0.0, unit, p.band_reach)) & group) << g;
+  }
+  return proven;
+}
+
+std::uint32_t CollisionWorld::narrow_lanes(int a, int b, bool scene, std::uint32_t candidates, AxisHint* hint,
+                                           BatchMode mode) noexcept {
+  NarrowPair p;
+  p.ia = static_cast<std::size_t>(a);
+  p.ib = static_cast<std::size_t>(b);
+  p.scene = scene;
+  const RobotShape& ra = robot_->shapes[p.ia];
+  p.sa = &ra.shape;
+  p.ma = scene ? robot_->scene_padding : robot_->self_padding;
+  p.sb = scene ? &scene_->obstacles[p.ib].shape : &robot_->shapes[p.ib].shape;
+  p.frame_a = &frame_lanes_[static_cast<std::size_t>(ra.frame)];
+  p.frame_b = scene ? nullptr : &frame_lanes_[static_cast<std::size_t>(robot_->shapes[p.ib].frame)];
+  p.band_reach = 1e-6 * (bounding_sphere(*p.sa).radius + bounding_sphere(*p.sb).radius + p.ma);
+  const bool axes = fast_paths && pair_needs_ccd(p.sa->type, p.sb->type);
+  if (axes) {
+    // The separating-axis proofs first, all lanes at once: the pair's last
+    // separating direction, then each lane's line of centres (narrow_intersect's order).
+    const Vec3 hint_dir(static_cast<double>(hint->x), static_cast<double>(hint->y), static_cast<double>(hint->z));
+    const double hint_norm = hint_dir.norm();
+    std::uint32_t proven = 0;
+    if (hint_norm > 0.0 && std::isfinite(hint_norm)) proven = axis_proves_apart(p, candidates, hint_dir / hint_norm);
+    const BoundingSphere& ba = robot_bounds_[p.ia];
+    const BoundingSphere& bb = scene ? obstacle_bounds_[p.ib] : robot_bounds_[p.ib];
+    bool hint_set = false;
+    for (int g = 0; g < kBatchLanes; g += W) {
+      const std::uint32_t group = ((candidates & ~proven) >> g) & simd::kAllLanes;
+      if (group == 0) continue;
+      const GroupPose pa = lane_pose(*p.frame_a, g, batch_local_[p.ia], batch_local_identity_[p.ia]);
+      const GroupPose pb = scene ? constant_pose(p.sb->local)
+                                 : lane_pose(*p.frame_b, g, batch_local_[p.ib], batch_local_identity_[p.ib]);
+      const V3 d = (scene ? splat3(bb.center) : apply(pb, bb.center)) - apply(pa, ba.center);
+      const Lanes n = simd::sqrt(dot(d, d));
+      const Mask usable = n > splat(0.0);
+      const Lanes inv = splat(1.0) / simd::select(usable, n, splat(1.0));
+      const std::uint32_t c =
+          simd::bits(separated_lanes(*p.sa, pa, p.ma, *p.sb, pb, 0.0, inv * d, p.band_reach) & usable) & group;
+      if (c != 0 && !hint_set) {
+        // The first lane the centres separate gives the pair's new hint.
+        const int l = __builtin_ctz(c);
+        double dx[W], dy[W], dz[W], nn[W];
+        simd::store(dx, d.x);
+        simd::store(dy, d.y);
+        simd::store(dz, d.z);
+        simd::store(nn, n);
+        *hint = AxisHint{static_cast<float>(dx[l] / nn[l]), static_cast<float>(dy[l] / nn[l]),
+                         static_cast<float>(dz[l] / nn[l])};
+        hint_set = true;
+      }
+      proven |= c << g;
+    }
+    stats.axis_rejects += static_cast<std::uint64_t>(__builtin_popcount(proven));
+    candidates &= ~proven;
+  }
+  // The rest: the exact narrow phase, lane by lane, in order. A separating
+  // direction it finds is tried on the lanes still waiting first.
+  std::uint32_t hits = 0;
+  while (candidates != 0) {
+    const int l = __builtin_ctz(candidates);
+    candidates &= candidates - 1;
+    const PlacedShape pa = placed_lane(a, l, p.ma);
+    const PlacedShape pb = scene ? PlacedShape{p.sb, p.sb->local, 0.0} : placed_lane(b, l, 0.0);
+    bool hit = false;
+    if (!axes) {
+      hit = shapes_intersect(pa, pb, &stats);
+    } else {
+      Vec3 axis = Vec3::Zero();
+      hit = shapes_intersect(pa, pb, CcdSettings{}, &stats, &axis);
+      if (!hit && axis.squaredNorm() > 0.0) {
+        const Vec3 u = axis.normalized();
+        *hint = AxisHint{static_cast<float>(u.x()), static_cast<float>(u.y()), static_cast<float>(u.z())};
+        if (candidates != 0) {
+          const std::uint32_t proven = axis_proves_apart(p, candidates, u);
+          stats.axis_rejects += static_cast<std::uint64_t>(__builtin_popcount(proven));
+          candidates &= ~proven;
+        }
+      }
+    }
+    if (hit) {
+      hits |= 1u << l;
+      if (mode == BatchMode::AnyCollision) break;
+    }
+  }
+  return hits;
+}
+
+void CollisionWorld::near_obstacles(int lanes, std::uint32_t open) noexcept {
+  // Each frame's box over its subtree's capsules, children into parents
+  // (children come after their parents).
+  const int frames = robot_->frame_count;
+  for (int f = 0; f < frames; ++f) {
+    BoxLanes& b = subtree_box_[static_cast<std::size_t>(f)];
+    for (int k = 0; k < 3; ++k) {
+      b.m[static_cast<std::size_t>(k)].fill(1e300);
+      b.m[static_cast<std::size_t>(3 + k)].fill(-1e300);
+    }
+  }
+  for (int a = 0; a < robot_->shape_count; ++a) {
+    const CapsuleLanes& cap = capsule_lanes_[static_cast<std::size_t>(a)];
+    BoxLanes& b = subtree_box_[static_cast<std::size_t>(robot_->shapes[static_cast<std::size_t>(a)].frame)];
+    for (int g = 0; g < lanes; g += W) {
+      const auto col = static_cast<std::size_t>(g);
+      for (std::size_t k = 0; k < 3; ++k) {
+        simd::store(&b.m[k][col], simd::min(ld(b.m[k], g), ld(cap.m[6 + k], g)));
+        simd::store(&b.m[3 + k][col], simd::max(ld(b.m[3 + k], g), ld(cap.m[9 + k], g)));
+      }
+    }
+  }
+  for (int f = frames - 1; f > 0; --f) {
+    const int parent = robot_->frames[static_cast<std::size_t>(f)].parent;
+    if (parent < 0 || !subtree_shapes_[static_cast<std::size_t>(f)]) continue;
+    const BoxLanes& c = subtree_box_[static_cast<std::size_t>(f)];
+    BoxLanes& b = subtree_box_[static_cast<std::size_t>(parent)];
+    for (int g = 0; g < lanes; g += W) {
+      const auto col = static_cast<std::size_t>(g);
+      for (std::size_t k = 0; k < 3; ++k) {
+        simd::store(&b.m[k][col], simd::min(ld(b.m[k], g), ld(c.m[k], g)));
+        simd::store(&b.m[3 + k][col], simd::max(ld(b.m[3 + k], g), ld(c.m[3 + k], g)));
+      }
+    }
+  }
+  // Top down, per obstacle: the lanes in which the frame's box comes within
+  // the padding (and a slack) of the obstacle's world box.
+  const double pad = robot_->scene_padding;
+  near_any_.fill(0);
+  for (int o = 0; o < scene_->count; ++o) {
+    const auto io = static_cast<std::size_t>(o);
+    const V3 wlo = splat3(world_lo_[io]), whi = splat3(world_hi_[io]);
+    const Lanes gap = splat(pad + 1e-6 * (1.0 + obstacle_bounds_[io].radius));
+    for (int f = 0; f < frames; ++f) {
+      const int parent = robot_->frames[static_cast<std::size_t>(f)].parent;
+      const std::uint32_t above = parent < 0 ? open : near_obstacle_[static_cast<std::size_t>(parent) * kMaxObstacles + io];
+      std::uint32_t near = 0;
+      if (above != 0 && subtree_shapes_[static_cast<std::size_t>(f)]) {
+        const BoxLanes& b = subtree_box_[static_cast<std::size_t>(f)];
+        for (int g = 0; g < lanes; g += W) {
+          const std::uint32_t group = (above >> g) & simd::kAllLanes;
+          if (group == 0) continue;
+          const Mask apart = ((wlo.x - ld(b.m[3], g)) > gap) | ((ld(b.m[0], g) - whi.x) > gap) |
+                             ((wlo.y - ld(b.m[4], g)) > gap) | ((ld(b.m[1], g) - whi.y) > gap) |
+                             ((wlo.z - ld(b.m[5], g)) > gap) | ((ld(b.m[2], g) - whi.z) > gap);
+          near |= (~simd::bits(apart) & group) << g;
+        }
+      }
+      near_obstacle_[static_cast<std::size_t>(f) * kMaxObstacles + io] = near;
+      if (near != 0) near_any_[static_cast<std::size_t>(f)] |= std::uint64_t{1} << o;
+    }
+  }
+}
+
 bool CollisionWorld::scene_lanes(int lanes, std::uint32_t& open, BatchMode mode, BatchResult& out) noexcept {
   const double pad = robot_->scene_padding;
+  near_obstacles(lanes, open);
   for (int a = 0; a < robot_->shape_count; ++a) {
     const auto ia = static_cast<std::size_t>(a);
     const RobotShape& sa = robot_->shapes[ia];
     const CapsuleLanes& cap = capsule_lanes_[ia];
-    for (int o = 0; o < scene_->count; ++o) {
+    for (std::uint64_t obstacles = near_any_[static_cast<std::size_t>(sa.frame)]; obstacles != 0;
+         obstacles &= obstacles - 1) {
+      const int o = __builtin_ctzll(obstacles);
       const auto io = static_cast<std::size_t>(o);
+      const std::uint32_t near = open & near_obstacle_[static_cast<std::size_t>(sa.frame) * kMaxObstacles + io];
+      if (near == 0) continue;
       const BoundingSphere& ob = obstacle_bounds_[io];
-      const Obstacle& obstacle = scene_->obstacles[io];
-      const Pose& op = obstacle.shape.local;
+      const Pose& op = scene_->obstacles[io].shape.local;
       const Lanes gap = splat(pad + 1e-6 * (1.0 + capsule_reach_[ia] + ob.radius));
       std::uint32_t candidates = 0;
       for (int g = 0; g < lanes; g += W) {
-        const std::uint32_t group_open = (open >> g) & simd::kAllLanes;
+        const std::uint32_t group_open = (near >> g) & simd::kAllLanes;
         if (group_open == 0) continue;
         const V3 lo{ld(cap.m[6], g), ld(cap.m[7], g), ld(cap.m[8], g)};
         const V3 hi{ld(cap.m[9], g), ld(cap.m[10], g), ld(cap.m[11], g)};
@@ -155,20 +415,19 @@ bool CollisionWorld::scene_lanes(int lanes, std::uint32_t& open, BatchMode mode,
         apart = apart | (point_segment_sq(splat3(ob.center), w0, w1) > splat(reach * reach));
         candidates |= (~simd::bits(apart) & group_open) << g;
       }
-      while (candidates != 0) {
-        const int l = __builtin_ctz(candidates);
-        candidates &= candidates - 1;
-        const PlacedShape pa = placed_lane(a, l, pad);
-        const PlacedShape pb{&obstacle.shape, op, 0.0};
-        if (narrow_intersect(pa, pa.pose.apply(robot_bounds_[ia].center), pb, ob.center,
-                             &scene_hints_[ia * kMaxObstacles + io])) {
-          out.colliding |= 1u << l;
+      if (candidates == 0) continue;
+      stats.lane_narrow += static_cast<std::uint64_t>(__builtin_popcount(candidates));
+      std::uint32_t hits = narrow_lanes(a, o, true, candidates, &scene_hints_[ia * kMaxObstacles + io], mode);
+      if (hits != 0) {
+        out.colliding |= hits;
+        open &= ~hits;
+        while (hits != 0) {
+          const int l = __builtin_ctz(hits);
+          hits &= hits - 1;
           out.contact[static_cast<std::size_t>(l)] = Contact{ContactKind::Scene, a, o};
-          open &= ~(1u << l);
-          if (mode == BatchMode::AnyCollision) return true;
         }
+        if (mode == BatchMode::AnyCollision || open == 0) return true;
       }
-      if (open == 0) return true;
     }
   }
   return false;
@@ -204,18 +463,18 @@ bool CollisionWorld::self_lanes(const ShapePair* pairs, int count, AxisHint* hin
       apart = apart | (segment_segment_sq(a0, a1, b0, b1) > splat(reach * reach));
       candidates |= (~simd::bits(apart) & group_open) << g;
     }
-    while (candidates != 0) {
-      const int l = __builtin_ctz(candidates);
-      candidates &= candidates - 1;
-      const PlacedShape pa = placed_lane(a, l, pad);
-      const PlacedShape pb = placed_lane(b, l, 0.0);
-      if (narrow_intersect(pa, pa.pose.apply(robot_bounds_[ia].center), pb, pb.pose.apply(robot_bounds_[ib].center),
-                           hints != nullptr ? hints + i : nullptr)) {
-        out.colliding |= 1u << l;
+    if (candidates == 0) continue;
+    stats.lane_narrow += static_cast<std::uint64_t>(__builtin_popcount(candidates));
+    std::uint32_t hits = narrow_lanes(a, b, false, candidates, hints + i, mode);
+    if (hits != 0) {
+      out.colliding |= hits;
+      open &= ~hits;
+      while (hits != 0) {
+        const int l = __builtin_ctz(hits);
+        hits &= hits - 1;
         out.contact[static_cast<std::size_t>(l)] = Contact{ContactKind::Self, a, b};
-        open &= ~(1u << l);
-        if (mode == BatchMode::AnyCollision) return true;
       }
+      if (mode == BatchMode::AnyCollision || open == 0) return true;
     }
   }
   return open == 0;

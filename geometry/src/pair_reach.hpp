@@ -25,4 +25,5 @@ inline constexpr double kCullDistanceSlack = 1e-9;
 // where the capsules do meet: true.
 bool capsules_may_meet(const RobotModel& robot, int a, int b, double pad, int max_boxes) noexcept;
 
+
 }  // namespace handplan::detail

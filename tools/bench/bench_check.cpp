@@ -13,6 +13,7 @@
 //   build/tools/bench_check [--benchmark_filter=...] [google benchmark options]
 #include <benchmark/benchmark.h>
 
+#include <cstdlib>
 #include <memory>
 #include <string>
 #include <vector>
@@ -137,6 +138,7 @@ void raked(benchmark::State& state, const std::string& name, bool colliding) {
   std::size_t i = 0;
   std::int64_t evaluated = 0;
   long blocked = 0;
+  set.world->stats = CollisionStats{};
   for (auto _ : state) {
     for (JointBatch& b : batches[i]) {
       BatchResult r;
@@ -150,6 +152,12 @@ void raked(benchmark::State& state, const std::string& name, bool colliding) {
     i = i + 1 == batches.size() ? 0 : i + 1;
   }
   benchmark::DoNotOptimize(blocked);
+  const CollisionStats& st = set.world->stats;
+  const double per = 1.0 / static_cast<double>(evaluated);
+  state.counters["narrow_per_config"] = static_cast<double>(st.tests + st.axis_rejects) * per;
+  state.counters["axis_per_config"] = static_cast<double>(st.axis_rejects) * per;
+  state.counters["ccd_per_config"] = static_cast<double>(st.ccd_calls) * per;
+  state.counters["lane_narrow_per_config"] = static_cast<double>(st.lane_narrow) * per;
   state.counters["configs_per_edge"] = static_cast<double>(evaluated) / static_cast<double>(state.iterations());
   // Time per evaluated configuration, in ns.
   state.counters["ns_per_config"] = benchmark::Counter(static_cast<double>(evaluated), benchmark::Counter::kIsRate |
@@ -159,12 +167,19 @@ void raked(benchmark::State& state, const std::string& name, bool colliding) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // HANDPLAN_BENCH_ITERATIONS=N: a fixed iteration count (for callgrind's instruction counts).
+  const char* fixed = std::getenv("HANDPLAN_BENCH_ITERATIONS");
+  const long iterations = fixed != nullptr ? std::atol(fixed) : 0;
   for (const std::string name : {"iros09-scenario1", "iros09-scenario2", "clutter-32-seed5"}) {
     for (const bool colliding : {false, true}) {
       const std::string kind = colliding ? "/colliding" : "/free";
-      benchmark::RegisterBenchmark(("single/ref/" + name + kind).c_str(), single, name, colliding, false);
-      benchmark::RegisterBenchmark(("single/batched/" + name + kind).c_str(), single, name, colliding, true);
-      benchmark::RegisterBenchmark(("raked/" + name + kind).c_str(), raked, name, colliding);
+      benchmark::internal::Benchmark* b[3] = {
+          benchmark::RegisterBenchmark(("single/ref/" + name + kind).c_str(), single, name, colliding, false),
+          benchmark::RegisterBenchmark(("single/batched/" + name + kind).c_str(), single, name, colliding, true),
+          benchmark::RegisterBenchmark(("raked/" + name + kind).c_str(), raked, name, colliding)};
+      if (iterations > 0) {
+        for (auto* x : b) x->Iterations(iterations);
+      }
     }
   }
   benchmark::Initialize(&argc, argv);

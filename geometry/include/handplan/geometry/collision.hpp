@@ -26,6 +26,8 @@ struct CollisionStats {
                                       // prove it (counted as collision, see docs/COLLISION.md)
   std::uint64_t axis_rejects = 0;     // proven apart by separated_along() before the narrow phase
   std::uint64_t line_rejects = 0;     // self pairs whose capsules' lines are apart (before the segments)
+  // Batched checks (CollisionWorld::batch_free), per pair and lane:
+  std::uint64_t lane_narrow = 0;      // left for the narrow phase (separating axes, then exact)
 };
 
 // A shape placed in the world: `pose` is the world pose of the shape's own

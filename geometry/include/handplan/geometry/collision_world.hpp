@@ -147,6 +147,23 @@ class CollisionWorld {
   Status bind_batch() noexcept;
   void place_lanes(int lanes) noexcept;
   PlacedShape placed_lane(int shape, int lane, double margin) const noexcept;
+  // The narrow phase of one pair (robot shape a against robot shape b, or
+  // obstacle b when `scene`) in the candidate lanes: the colliding lanes
+  // (with AnyCollision, at most the first).
+  std::uint32_t narrow_lanes(int a, int b, bool scene, std::uint32_t candidates, AxisHint* hint, BatchMode mode) noexcept;
+  struct NarrowPair {
+    std::size_t ia = 0, ib = 0;
+    bool scene = false;
+    const Shape* sa = nullptr;
+    const Shape* sb = nullptr;
+    double ma = 0.0;          // a's margin (the padding)
+    double band_reach = 0.0;  // separated_along's band times the pair's reach
+    const PoseLanes* frame_a = nullptr;
+    const PoseLanes* frame_b = nullptr;  // null for an obstacle
+  };
+  std::uint32_t axis_proves_apart(const NarrowPair& p, std::uint32_t lanes, const Vec3& u) const noexcept;
+  // near_obstacle_ for this check's lanes.
+  void near_obstacles(int lanes, std::uint32_t open) noexcept;
   // A stage over pairs; returns true when the check is over (AnyCollision found one).
   bool scene_lanes(int lanes, std::uint32_t& open, BatchMode mode, BatchResult& out) noexcept;
   bool self_lanes(const ShapePair* pairs, int count, AxisHint* hints, int lanes, std::uint32_t open_mask,
@@ -203,6 +220,18 @@ class CollisionWorld {
   struct CapsuleLanes {
     alignas(32) std::array<LaneRow, 12> m{};  // rows: p0 xyz, p1 xyz, box lo xyz, box hi xyz
   };
+  // Per check and lane: each frame's world box over the bound capsules on it
+  // and below it (rows lo xyz, hi xyz), and the lanes in which that box may
+  // touch each obstacle (bit i: lane i). subtree_shapes_: a shape on the frame
+  // or below it.
+  std::array<bool, kMaxFrames> subtree_shapes_{};
+  struct BoxLanes {
+    alignas(32) std::array<LaneRow, 6> m{};
+  };
+  std::array<BoxLanes, kMaxFrames> subtree_box_{};
+  std::array<std::uint32_t, kMaxFrames * kMaxObstacles> near_obstacle_{};
+  std::array<std::uint64_t, kMaxFrames> near_any_{};  // bit o: obstacle o is near in some lane
+  static_assert(kMaxObstacles <= 64, "near_any_ holds one bit per obstacle");
   std::array<PoseLanes, kMaxFrames> frame_lanes_{};
   std::array<CapsuleLanes, kMaxRobotShapes> capsule_lanes_{};
   JointBatch single_;  // config_free_batched's batch of one
