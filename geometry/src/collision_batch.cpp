@@ -66,6 +66,20 @@ Lanes segment_segment_sq(const V3& p0, const V3& p1, const V3& q0, const V3& q1)
   return simd::select(interior, simd::min(best, dot(gap, gap)), best);
 }
 
+// The lanes in which the lines through [p0, p1] and [q0, q1] are farther
+// apart than `dist` (collision_world.cpp's lines_apart: their distance
+// |r.n| / |n|, n = d1 x d2, bounds the segments' from below; only for lines
+// at more than ~1e-3 rad, so that n's rounding stays ~1e-13 of |n|).
+Mask lines_apart(const V3& p0, const V3& p1, const V3& q0, const V3& q1, double dist) noexcept {
+  const V3 d1 = p1 - p0;
+  const V3 d2 = q1 - q0;
+  const V3 n{d1.y * d2.z - d1.z * d2.y, d1.z * d2.x - d1.x * d2.z, d1.x * d2.y - d1.y * d2.x};
+  const Lanes nn = dot(n, n);
+  const Mask crossing = nn > (splat(1e-6) * dot(d1, d1)) * dot(d2, d2);
+  const Lanes rn = dot(p0 - q0, n);
+  return crossing & ((rn * rn) > (splat(dist * dist) * nn));
+}
+
 // A shape's world pose over one SIMD group of lanes.
 struct GroupPose {
   Lanes r[9];  // row by row
@@ -312,10 +326,14 @@ void CollisionWorld::near_obstacles(int lanes, std::uint32_t open) noexcept {
   // (children come after their parents).
   const int frames = robot_->frame_count;
   for (int f = 0; f < frames; ++f) {
+    if (!subtree_shapes_[static_cast<std::size_t>(f)]) continue;
     BoxLanes& b = subtree_box_[static_cast<std::size_t>(f)];
-    for (int k = 0; k < 3; ++k) {
-      b.m[static_cast<std::size_t>(k)].fill(1e300);
-      b.m[static_cast<std::size_t>(3 + k)].fill(-1e300);
+    for (int g = 0; g < lanes; g += W) {
+      const auto col = static_cast<std::size_t>(g);
+      for (std::size_t k = 0; k < 3; ++k) {
+        simd::store(&b.m[k][col], splat(1e300));
+        simd::store(&b.m[3 + k][col], splat(-1e300));
+      }
     }
   }
   for (int a = 0; a < robot_->shape_count; ++a) {
@@ -459,6 +477,8 @@ bool CollisionWorld::self_lanes(const ShapePair* pairs, int count, AxisHint* hin
       const V3 b0{ld(cb.m[0], g), ld(cb.m[1], g), ld(cb.m[2], g)}, b1{ld(cb.m[3], g), ld(cb.m[4], g), ld(cb.m[5], g)};
       const V3 mid = splat(0.5) * ((a0 + a1) - (b0 + b1));
       apart = apart | (dot(mid, mid) > splat(sphere_reach * sphere_reach));
+      if ((simd::bits(apart) & group_open) == group_open) continue;
+      apart = apart | lines_apart(a0, a1, b0, b1, reach + 1e-9);
       if ((simd::bits(apart) & group_open) == group_open) continue;
       apart = apart | (segment_segment_sq(a0, a1, b0, b1) > splat(reach * reach));
       candidates |= (~simd::bits(apart) & group_open) << g;

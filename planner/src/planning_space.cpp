@@ -132,10 +132,24 @@ bool ConfigChecker::valid(const DofVector& x, Rejection* why, Contact* contact, 
     return false;
   };
   if (!space_.to_joints(x, q_)) return reject(Rejection::JointRange);
-  world_.forward(q_, poses_);
-  ++world_.checks;
-  if (hand_self_known == 0) return reject(Rejection::HandSelf);
-  if (!world_.poses_free(poses_, hand_self_known < 0, c, world_.within_ranges(q_))) {
+  if (hand_self_known == 0) {
+    ++world_.checks;
+    return reject(Rejection::HandSelf);
+  }
+  bool free = false;
+  if (kind_ == CheckerKind::Batched) {
+    batch_.count = 1;
+    for (int d = 0; d < q_.size(); ++d) batch_.q[static_cast<std::size_t>(d)][0] = q_[d];
+    BatchResult r;
+    world_.batch_free(batch_, BatchMode::EveryLane, hand_self_known > 0 ? 1u : 0u, r);
+    free = (r.colliding & 1u) == 0u;
+    *c = r.contact[0];
+  } else {
+    world_.forward(q_, poses_);
+    ++world_.checks;
+    free = world_.poses_free(poses_, hand_self_known < 0, c, world_.within_ranges(q_));
+  }
+  if (!free) {
     if (c->kind == ContactKind::Scene) return reject(Rejection::Scene);
     const RobotModel& r = space_.robot();
     const bool hand_pair = r.shapes[static_cast<std::size_t>(c->a)].hand && r.shapes[static_cast<std::size_t>(c->b)].hand;
@@ -143,6 +157,49 @@ bool ConfigChecker::valid(const DofVector& x, Rejection* why, Contact* contact, 
   }
   if (why != nullptr) *why = Rejection::None;
   return true;
+}
+
+BatchVerdict ConfigChecker::valid_batch(const DofVector* xs, int n) noexcept {
+  BatchVerdict v;
+  if (kind_ == CheckerKind::Reference || n <= 0) {
+    for (int i = 0; i < n; ++i) {
+      ++v.evaluated;
+      if (!valid(xs[i])) {
+        v.first_invalid = i;
+        return v;
+      }
+    }
+    return v;
+  }
+  for (int first = 0; first < n; first += kBatchLanes) {
+    const int count = n - first < kBatchLanes ? n - first : kBatchLanes;
+    v.evaluated += count;
+    checks_ += count;
+    // A configuration outside the hand's joint ranges is invalid without a collision check.
+    int out_of_range = -1;
+    batch_.count = count;
+    for (int l = 0; l < count; ++l) {
+      if (!space_.to_joints(xs[first + l], q_)) {
+        if (out_of_range < 0) out_of_range = l;
+        continue;
+      }
+      for (int d = 0; d < q_.size(); ++d) batch_.q[static_cast<std::size_t>(d)][static_cast<std::size_t>(l)] = q_[d];
+    }
+    if (out_of_range >= 0) {
+      world_.checks += static_cast<std::uint64_t>(count);
+      v.first_invalid = first + out_of_range;
+      v.prefix_valid = false;
+      return v;
+    }
+    BatchResult r;
+    world_.batch_free(batch_, BatchMode::AnyCollision, 0u, r);
+    if (r.colliding != 0u) {
+      v.first_invalid = first + r.first_colliding();
+      v.prefix_valid = false;
+      return v;
+    }
+  }
+  return v;
 }
 
 }  // namespace handplan

@@ -251,10 +251,11 @@ TEST_CASE("the same seed gives the same path, bit for bit; step() equals plan()"
   }
   REQUIRE(st == Status::Ok);
   CHECK(steps > 10);
-  // Lazy mode: a step spends at most its budget, and a unit without checks
-  // (a node's connections) counts as one, so a step connects at most 25
-  // nodes of at most K edges each (not the whole layer set in one step).
-  CHECK(most_checks <= 25);
+  // Lazy mode: a step spends at most its budget, overrun by less than one
+  // batch of the batched checker (a batch is never split), and a unit without
+  // checks (a node's connections) counts as one, so a step connects at most
+  // 25 nodes of at most K edges each (not the whole layer set in one step).
+  CHECK(most_checks <= 25 + kBatchLanes - 1);
   MESSAGE("most edges added in one step: " << most_edges);
   CHECK(most_edges <= 25 * req.params.k_neighbors);
   REQUIRE(ra->path.size() == rb->path.size());

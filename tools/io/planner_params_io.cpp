@@ -55,6 +55,9 @@ void read_planner_block(JsonObject& p, PlannerParams& pp, bool* seed_given) {
   if (pp.max_nodes < 0) p.fail("max_nodes", "a non-negative node cap (0: the compiled capacity)");
   pp.k_neighbors = static_cast<int>(positive_int("k_neighbors", pp.k_neighbors));
   pp.edge_resolution = positive("edge_resolution", pp.edge_resolution);
+  pp.checker = one_of(p, "checker", pp.checker,
+                      {{{"batched", CheckerKind::Batched}, {"reference", CheckerKind::Reference}}},
+                      "\"batched\" (the SIMD batch check) or \"reference\" (one configuration at a time)");
   pp.mode = one_of(p, "mode", pp.mode, {{{"paper", EdgeMode::Paper}, {"lazy", EdgeMode::Lazy}}}, "\"paper\" or \"lazy\"");
   pp.lazy_order = one_of(p, "lazy_order", pp.lazy_order,
                          {{{"coarse_to_fine", LazyOrder::CoarseToFine}, {"edge_by_edge", LazyOrder::EdgeByEdge}}},

@@ -20,11 +20,14 @@
 // Longer arms (the TX90) want a finer resolution.
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 
+#include "handplan/config/capacities.hpp"
 #include "handplan/geometry/types.hpp"
 #include "handplan/planner/metric.hpp"
+#include "handplan/planner/validity.hpp"
 
 namespace handplan {
 
@@ -95,26 +98,42 @@ class LocalPlanner {
     p.index = 1;
     p.state = SegmentState::Pending;
   }
+  // The points go to the validity functor a batch at a time, in this order
+  // (validity.hpp): a batched checker rakes the edge, its first batch spread
+  // over the whole segment (the end, the midpoint, the quarter and eighth
+  // points), the next ones refining it. A batch is never split: with a
+  // batched functor max_checks may be overrun by less than one batch, so
+  // that the checks do not depend on how the work is spread over calls.
   SegmentState advance_segment(SegmentProgress& p, std::int64_t max_checks) noexcept {
     std::int64_t left = max_checks > 0 ? max_checks : -1;
     if (p.state != SegmentState::Pending) return p.state;
-    if (p.end_pending) {
-      p.end_pending = false;
-      if (!check_state(p.to)) return p.state = SegmentState::Blocked;
-      if (left > 0) --left;
-    }
-    DofVector q(p.from.size());
-    for (; p.level <= p.depth; ++p.level, p.index = 1) {
-      const std::int64_t denominator = std::int64_t{1} << p.level;
-      const double inv = 1.0 / static_cast<double>(denominator);  // exact: a power of two
-      for (; p.index < denominator; p.index += 2) {
-        if (left == 0) return SegmentState::Pending;
-        q = p.from + (static_cast<double>(p.index) * inv) * p.delta;
-        if (!check_state(q)) return p.state = SegmentState::Blocked;
-        if (left > 0) --left;
+    constexpr int kLanes = batch_lanes_of<Validity>();
+    std::array<DofVector, kLanes> batch;
+    for (;;) {
+      // The next points: a batch, if the allowance has any check left.
+      int n = 0;
+      if (left == 0) return p.level > p.depth && !p.end_pending ? p.state = SegmentState::Free : SegmentState::Pending;
+      if (p.end_pending) {
+        p.end_pending = false;
+        batch[0] = p.to;
+        n = 1;
       }
+      while (n < kLanes && p.level <= p.depth) {
+        const std::int64_t denominator = std::int64_t{1} << p.level;
+        const double inv = 1.0 / static_cast<double>(denominator);  // exact: a power of two
+        batch[static_cast<std::size_t>(n++)] = p.from + (static_cast<double>(p.index) * inv) * p.delta;
+        p.index += 2;
+        if (p.index >= denominator) {
+          ++p.level;
+          p.index = 1;
+        }
+      }
+      if (n == 0) return p.state = SegmentState::Free;
+      const BatchVerdict v = check_batch(valid_, batch.data(), n);
+      checks_ += v.evaluated;
+      if (v.first_invalid >= 0) return p.state = SegmentState::Blocked;
+      if (left > 0) left = left > v.evaluated ? left - v.evaluated : 0;
     }
-    return p.state = SegmentState::Free;
   }
 
   // The first waypoint, then every segment (each end checked once).

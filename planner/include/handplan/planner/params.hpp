@@ -23,6 +23,12 @@ enum class LazyOrder : std::uint8_t {
   EdgeByEdge,    // each edge in full, from the start side (GraphSearch::lazy_astar's order)
 };
 
+// Which collision check the planners use (docs/COLLISION.md, "Batched checks").
+enum class CheckerKind : std::uint8_t {
+  Batched,    // CollisionWorld::batch_free: edges raked kBatchLanes points at a time, SIMD
+  Reference,  // CollisionWorld's one-configuration check, edges point by point
+};
+
 struct PlannerParams {
   double delta = 0.04;          // Δ: spacing of the arm configurations along the line
   int n_per_dim = 8;            // N = n_per_dim * j hand configurations in S
@@ -41,6 +47,7 @@ struct PlannerParams {
   int max_nodes = 0;            // run-time roadmap cap; 0 = the compiled capacity
   int k_neighbors = 10;         // K: nearest nodes tried per node in layers k-1, k, k+1
   double edge_resolution = 0.01;  // local planner step (normalized units)
+  CheckerKind checker = CheckerKind::Batched;
   EdgeMode mode = EdgeMode::Lazy;
   LazyOrder lazy_order = LazyOrder::CoarseToFine;
   PmdOrdering ordering = PmdOrdering::ByProjection;

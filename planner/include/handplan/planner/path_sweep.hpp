@@ -24,6 +24,7 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "handplan/config/capacities.hpp"
 #include "handplan/planner/local_planner.hpp"
 #include "handplan/planner/path.hpp"
 #include "handplan/planner/roadmap.hpp"
@@ -73,6 +74,11 @@ class PathSweep {
   // call again. Free: every edge of the path is Valid now (marked). Blocked:
   // blocked_edge() is marked Invalid; of the path's other edges, those whose
   // every level is checked are Valid, the rest keep their state.
+  // The points go to the validity functor a batch at a time in sweep order
+  // (validity.hpp: a batched checker evaluates them together; a batch is
+  // never split, so max_checks may be overrun by less than one batch); an
+  // edge's level counts as verified once the batch holding its last point is
+  // known free up to that point.
   template <class RoadmapT>
   SegmentState advance(RoadmapT& map, std::int64_t max_checks) noexcept {
     if (state_ != SegmentState::Pending) return state_;
@@ -80,26 +86,58 @@ class PathSweep {
       if (depth_[i] == kRefused) return block(map, i);
     }
     std::int64_t left = max_checks > 0 ? max_checks : -1;
-    for (; level_ <= max_depth_; ++level_, at_ = 0, index_ = 1) {
-      const std::int64_t denominator = std::int64_t{1} << level_;
-      const double inv = 1.0 / static_cast<double>(denominator);  // exact: a power of two
-      for (; at_ < count_; ++at_, index_ = 1) {
+    constexpr int kLanes = batch_lanes_of<Validity>();
+    std::array<DofVector, kLanes> batch;
+    std::array<std::size_t, kLanes> edge_of{};   // the path edge of each point
+    std::array<bool, kLanes> closes_level{};     // its edge's last point at this level
+    std::array<int, kLanes> level_of{};
+    for (;;) {
+      int n = 0;
+      while (n < kLanes && level_ <= max_depth_) {
         // Done at a coarser level, skipped, or verified by an earlier sweep.
-        if (depth_[at_] < level_ || verified_[edges_[at_]] >= level_) continue;
-        const DofVector& from = map.config(from_[at_]);
-        const DofVector delta = map.config(to_[at_]) - from;
-        for (; index_ < denominator; index_ += 2) {
-          if (left == 0) return SegmentState::Pending;
-          const DofVector q = from + (static_cast<double>(index_) * inv) * delta;
-          ++checks_;
-          if (!valid_(q)) return block(map, at_);
-          if (left > 0) --left;
+        if (at_ >= count_) {
+          ++level_;
+          at_ = 0;
+          index_ = 1;
+          continue;
         }
-        verified_[edges_[at_]] = static_cast<std::int8_t>(level_);
-        // Its last level: the edge is valid whatever the rest of the path holds.
-        if (level_ == depth_[at_]) map.set_edge_state(edges_[at_], EdgeState::Valid);
+        if (depth_[at_] < level_ || verified_[edges_[at_]] >= level_) {
+          ++at_;
+          index_ = 1;
+          continue;
+        }
+        if (left == 0 && n == 0) break;  // a batch, if the allowance has any check left
+        const std::int64_t denominator = std::int64_t{1} << level_;
+        const double inv = 1.0 / static_cast<double>(denominator);  // exact: a power of two
+        const DofVector& from = map.config(from_[at_]);
+        const auto lane = static_cast<std::size_t>(n++);
+        batch[lane] = from + (static_cast<double>(index_) * inv) * (map.config(to_[at_]) - from);
+        edge_of[lane] = at_;
+        level_of[lane] = level_;
+        index_ += 2;
+        closes_level[lane] = index_ >= denominator;
+        if (closes_level[lane]) {
+          ++at_;
+          index_ = 1;
+        }
       }
+      if (n == 0) break;
+      const BatchVerdict v = check_batch(valid_, batch.data(), n);
+      checks_ += v.evaluated;
+      if (left > 0) left = left > v.evaluated ? left - v.evaluated : 0;
+      // The levels this batch completed (before the blocked point, when the
+      // points before it are known free).
+      const int known = v.first_invalid < 0 ? n : (v.prefix_valid ? v.first_invalid : 0);
+      for (int l = 0; l < known; ++l) {
+        if (!closes_level[static_cast<std::size_t>(l)]) continue;
+        const std::size_t e = edge_of[static_cast<std::size_t>(l)];
+        verified_[edges_[e]] = static_cast<std::int8_t>(level_of[static_cast<std::size_t>(l)]);
+        // Its last level: the edge is valid whatever the rest of the path holds.
+        if (verified_[edges_[e]] == depth_[e]) map.set_edge_state(edges_[e], EdgeState::Valid);
+      }
+      if (v.first_invalid >= 0) return block(map, edge_of[static_cast<std::size_t>(v.first_invalid)]);
     }
+    if (level_ <= max_depth_) return SegmentState::Pending;  // out of allowance
     for (std::size_t i = 0; i < count_; ++i) {
       if (depth_[i] != kSkip) map.set_edge_state(edges_[i], EdgeState::Valid);  // and those without points
     }

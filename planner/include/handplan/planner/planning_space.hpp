@@ -11,6 +11,8 @@
 #include "handplan/config/status.hpp"
 #include "handplan/geometry/collision_world.hpp"
 #include "handplan/geometry/robot_model.hpp"
+#include "handplan/planner/params.hpp"
+#include "handplan/planner/validity.hpp"
 
 namespace handplan {
 
@@ -64,10 +66,19 @@ class ConfigChecker {
  public:
   Status init(const RobotModel* robot, const Scene* scene) noexcept;
   Status set_scene(const Scene* scene) noexcept { return world_.set_scene(scene); }
+  // The check the next queries use (PlannerParams::checker).
+  void use(CheckerKind kind) noexcept { kind_ = kind; }
+  CheckerKind kind() const noexcept { return kind_; }
 
   // hand_self_known: -1 compute, 0 known colliding, 1 known free.
   bool valid(const DofVector& x, Rejection* why = nullptr, Contact* contact = nullptr,
              int hand_self_known = -1) noexcept;
+  // n configurations (n > 0) in the order given, for an edge: with the
+  // batched check, kBatchLanes at a time, stopping after the first batch in
+  // which one is invalid (every configuration of the batches evaluated
+  // counts; first_invalid is the lowest invalid one found in that batch);
+  // with the reference check, one at a time up to the first invalid one.
+  BatchVerdict valid_batch(const DofVector* xs, int n) noexcept;
   // The hand alone (self-collision among hand shapes): arm-independent.
   bool hand_self_valid(const DofVector& x, Contact* contact = nullptr) noexcept;
 
@@ -79,8 +90,10 @@ class ConfigChecker {
  private:
   PlanningSpace space_;
   CollisionWorld world_;
+  CheckerKind kind_ = CheckerKind::Batched;
   FramePoses poses_;
   DofVector q_;
+  JointBatch batch_;
   std::int64_t checks_ = 0;
 };
 

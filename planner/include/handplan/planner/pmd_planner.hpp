@@ -52,8 +52,9 @@ class PmdPlanner {
   // returns InProgress, or the final status (Ok = solved). A unit of work
   // that makes no check (a node's connections in lazy mode, a search) counts
   // as one check, and a search only opens a step. One unit of work — a
-  // sample, a node's connections, a search — is never split, so a step may
-  // overrun its budget by one unit (at most k_neighbors edges in paper mode).
+  // sample, a node's connections, a search, a batch of the batched checker —
+  // is never split, so a step may overrun its budget by one unit (at most
+  // k_neighbors edges in paper mode; less than kBatchLanes checks in a batch).
   Status begin(const PlanRequest& request, PlanResult& result) noexcept;
   Status step(PlanResult& result, std::int64_t check_budget) noexcept;
   bool in_progress() const noexcept { return phase_ != Phase::Idle && phase_ != Phase::Done; }

@@ -31,6 +31,7 @@ Status prepare_query(ConfigChecker& checker, const PlanRequest& request, DofVect
 struct CheckerValidity {
   ConfigChecker* checker;
   bool operator()(const DofVector& x) const noexcept { return checker->valid(x); }
+  BatchVerdict batch(const DofVector* xs, int n) const noexcept { return checker->valid_batch(xs, n); }
 };
 
 // Fills result.path_length (docs/FORMATS.md's metric: normalized joint units over
