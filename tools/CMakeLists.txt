@@ -13,10 +13,13 @@ target_compile_definitions(handplan_io PRIVATE
   HANDPLAN_INSTALL_DATA_DIR="${CMAKE_INSTALL_FULL_DATADIR}/handplan")
 handplan_strict_warnings(handplan_io)
 
+# The viewer's data and page (tools/view/, docs/VIEWER.md).
+add_subdirectory(view)
+
 # The handplan command.
 file(GLOB _cli_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 add_executable(handplan ${_cli_srcs})
-target_link_libraries(handplan PRIVATE handplan_io CLI11::CLI11)
+target_link_libraries(handplan PRIVATE handplan_io handplan_view CLI11::CLI11)
 target_compile_definitions(handplan PRIVATE HANDPLAN_CLI_VERSION="${PROJECT_VERSION}" HANDPLAN_CLI_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
 handplan_strict_warnings(handplan)
 install(TARGETS handplan RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
@@ -59,6 +62,9 @@ endif()
 
 # The OMPL comparison (tools/ompl_bench/): only where libompl-dev is found.
 add_subdirectory(ompl_bench)
+
+# The Python module (tools/python/): where pybind11 is found.
+add_subdirectory(python)
 
 # Harder scenes and the scaling study (tools/scenes/, tools/scaling/).
 add_subdirectory(scenes)

@@ -1,4 +1,5 @@
 // handplan bench [SCENARIO...] [--planners pmd,prm,rrtc] [--modes lazy] [--runs N] [--json]
+//                [--plot FILE.svg] [--view-run FILE.html]
 // Runs seeds 1..N per scenario, planner and mode in this one process. A run
 // that fills a buffer (capacity_exhausted) counts as unsolved in its row
 // (`capacity_exhausted_runs`); the command then exits 3 after printing every row.
@@ -8,9 +9,11 @@
 #include <iostream>
 #include <memory>
 
+#include "bench_plot.hpp"
 #include "commands.hpp"
 #include "naturalness.hpp"
 #include "run_planner.hpp"
+#include "view_page.hpp"
 
 namespace handplan::cli {
 namespace {
@@ -21,6 +24,8 @@ struct BenchOptions {
   std::vector<std::string> modes{"lazy"};
   int runs = 20;
   bool json = false;
+  std::string plot;      // SVG of the table
+  std::string view_run;  // the viewer's page of the first run
 };
 
 double quantile(std::vector<double> v, double q) {
@@ -49,6 +54,15 @@ int run_bench(BenchOptions opt) {
   if (opt.scenarios.empty()) {
     opt.scenarios = {std::string(HANDPLAN_CLI_CONFIG_DIR) + "/scenarios/iros09-scenario1.json",
                      std::string(HANDPLAN_CLI_CONFIG_DIR) + "/scenarios/iros09-scenario2.json"};
+  }
+  std::string three_dir;
+  if (!opt.view_run.empty()) {
+    try {
+      three_dir = view::find_three_dir("");
+    } catch (const view::ViewError& e) {
+      std::cerr << "handplan bench: --view-run: " << e.what() << "\n";
+      return kExitBadInput;
+    }
   }
   nlohmann::json rows = nlohmann::json::array();
   bool any_capacity = false;  // some run filled a buffer: exit 3 after every row is printed
@@ -89,6 +103,16 @@ int run_bench(BenchOptions opt) {
           } else if (is_error(run.result.status)) {
             std::cerr << "handplan bench: " << file << ": " << io::explain_status(s, run) << "\n";
             return kExitBadInput;
+          }
+          if (!opt.view_run.empty() && rows.empty() && times.empty()) {
+            // The first run of the benchmark: the first scenario, planner and mode, seed 1.
+            view::RunInfo info{planner, mode, seed, planner == "pmd" ? run.result.dimension : -1, "", false, ""};
+            try {
+              view::write_page(opt.view_run, view::view_data(view::request_for_run(s, run.result, info)), three_dir);
+            } catch (const std::runtime_error& e) {  // ViewError, or LoadError from the limits file
+              std::cerr << "handplan bench: --view-run: " << e.what() << "\n";
+              return kExitBadInput;
+            }
           }
           times.push_back(run.time_us);
           nodes.push_back(run.result.nodes);
@@ -133,6 +157,14 @@ int run_bench(BenchOptions opt) {
     }
   }
   if (opt.json) std::cout << rows.dump(2) << "\n";
+  if (!opt.plot.empty()) {
+    try {
+      io::write_bench_svg_file(rows, "handplan bench: " + std::to_string(opt.runs) + " seeds per planner", opt.plot);
+    } catch (const io::LoadError& e) {
+      std::cerr << "handplan bench: --plot: " << e.what() << "\n";
+      return kExitBadInput;
+    }
+  }
   return any_capacity ? kExitCapacity : kExitOk;
 }
 
@@ -146,6 +178,9 @@ void add_bench_command(CLI::App& app) {
   cmd->add_option("--modes", opt->modes, "Edge modes: paper, lazy")->delimiter(',')->check(CLI::IsMember({"paper", "lazy"}));
   cmd->add_option("--runs", opt->runs, "Seeds 1..N")->check(CLI::PositiveNumber);
   cmd->add_flag("--json", opt->json, "Print one JSON array of rows on stdout");
+  cmd->add_option("--plot", opt->plot, "Also write the table as an SVG plot (median time with p95 whiskers, checks)");
+  cmd->add_option("--view-run", opt->view_run,
+                  "Also write the viewer's page (handplan view) of the first run: first scenario, planner, mode, seed 1");
   cmd->callback([opt] { set_exit_code(run_bench(*opt)); });
 }
 

@@ -16,6 +16,7 @@ void add_check_command(CLI::App& app);
 void add_plan_command(CLI::App& app);
 void add_validate_command(CLI::App& app);
 void add_bench_command(CLI::App& app);
+void add_view_command(CLI::App& app);
 
 void set_exit_code(int code);
 int exit_code();

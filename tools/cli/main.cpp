@@ -1,4 +1,4 @@
-// The handplan command: check (and, as they land, plan, bench, validate).
+// The handplan command: check, plan, bench, validate, view.
 #include <CLI/CLI.hpp>
 
 #include <cstdio>
@@ -14,6 +14,7 @@ int main(int argc, char** argv) {
   handplan::cli::add_plan_command(app);
   handplan::cli::add_bench_command(app);
   handplan::cli::add_validate_command(app);
+  handplan::cli::add_view_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

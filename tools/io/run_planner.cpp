@@ -44,6 +44,22 @@ PlanRun& run_one(const ScenarioFile& s, const PlannerParams& params) {
 bool known_planner(const std::string& name) { return name == "pmd" || name == "prm" || name == "rrtc"; }
 const char* planner_names() { return "pmd, prm, rrtc"; }
 
+std::vector<std::string> planner_list() {
+  std::vector<std::string> out;
+  const std::string names = planner_names();
+  std::size_t pos = 0;
+  while (pos <= names.size()) {
+    std::size_t comma = names.find(',', pos);
+    if (comma == std::string::npos) comma = names.size();
+    std::string name = names.substr(pos, comma - pos);
+    name.erase(0, name.find_first_not_of(' '));
+    name.erase(name.find_last_not_of(' ') + 1);
+    if (!name.empty()) out.push_back(name);
+    pos = comma + 1;
+  }
+  return out;
+}
+
 PlanRun& run_planner(const ScenarioFile& s, const std::string& planner, const PlannerParams& params) {
   if (planner == "prm") return run_one<PrmPlanner<>>(s, params);
   if (planner == "rrtc") return run_one<RrtConnectPlanner<>>(s, params);

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "handplan/planner/plan_result.hpp"
 #include "scenario_io.hpp"
@@ -12,6 +13,8 @@ namespace handplan::io {
 // "pmd", "prm", "rrtc".
 bool known_planner(const std::string& name);
 const char* planner_names();
+// The same names as a list (planner_names() split at its commas).
+std::vector<std::string> planner_list();
 
 struct PlanRun {
   PlanResult result;

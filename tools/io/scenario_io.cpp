@@ -88,10 +88,11 @@ void read_planner(JsonObject& p, ScenarioFile& s) { read_planner_block(p, s.para
 
 double angle_to_rad(const ScenarioFile& s) { return s.angle_unit == "deg" ? M_PI / 180.0 : 1.0; }
 
-ScenarioFile load_scenario(const std::string& path) {
+ScenarioFile load_scenario(const std::string& path) { return load_scenario_json(read_json_file(path), path, dir_of(path)); }
+
+ScenarioFile load_scenario_json(const nlohmann::json& doc, const std::string& path, const std::string& base_dir) {
   ScenarioFile s;
   s.path = path;
-  const nlohmann::json doc = read_json_file(path);
   JsonObject top(doc, path, "");
   const std::string format = top.string("format");
   if (format != "handplan-scenario/1") top.fail("format", "\"handplan-scenario/1\", got \"" + format + "\"");
@@ -102,7 +103,7 @@ ScenarioFile load_scenario(const std::string& path) {
   const double to_rad = angle_to_rad(s);
   top.string_or("description", "");
 
-  const std::string robot_path = resolve_robot_path(s.robot_ref, dir_of(path));
+  const std::string robot_path = resolve_robot_path(s.robot_ref, base_dir);
   if (robot_path.empty()) {
     std::string dirs;
     for (const auto& d : robot_search_dirs()) dirs += " " + d;

@@ -35,6 +35,9 @@ struct ScenarioFile {
 };
 
 ScenarioFile load_scenario(const std::string& path);
+// The same from a document already in memory (the Python bindings build one):
+// `path` names it in messages, a relative robot path is taken from `base_dir`.
+ScenarioFile load_scenario_json(const nlohmann::json& doc, const std::string& path, const std::string& base_dir);
 
 // The scenario's angle unit: file value -> radians factor.
 double angle_to_rad(const ScenarioFile& s);

@@ -50,13 +50,13 @@ PathCheck validate_path(const RobotModel& robot_in, const Scene& scene, const st
         if (!(q[d] >= m.lower - slack && q[d] <= m.upper + slack)) {
           std::ostringstream msg;
           msg << "out of range: " << m.name.c_str() << " = " << q[d] << " rad";
-          out = PathCheck{false, static_cast<int>(i), t, msg.str(), out.samples};
+          out = PathCheck{false, static_cast<int>(i), t, msg.str(), out.samples, Contact{}};
           return out;
         }
       }
       Contact c;
       if (!world->config_free(q, &c)) {
-        out = PathCheck{false, static_cast<int>(i), t, "collision: " + contact_text(*world, c), out.samples};
+        out = PathCheck{false, static_cast<int>(i), t, "collision: " + contact_text(*world, c), out.samples, c};
         return out;
       }
     }

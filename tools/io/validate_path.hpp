@@ -32,6 +32,7 @@ struct PathCheck {
   double bad_t = 0.0;        // where on it (0..1)
   std::string reason;        // "out of range: ...", "collision: a vs b (scene)"
   long samples = 0;
+  Contact contact;           // the pair that collided (kind None for a range violation)
 };
 
 PathCheck validate_path(const RobotModel& robot, const Scene& scene, const std::vector<DofVector>& path,

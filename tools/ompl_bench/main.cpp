@@ -1,5 +1,5 @@
 // handplan-ompl-bench SCENARIO... [--runs N] [--seed S] [--json] [--log FILE] [--csv FILE]
-//                    [--time-limit SECONDS] [--planners a,b,...]
+//                    [--time-limit SECONDS] [--planners a,b,...] [--plot FILE.svg] [--view-run FILE.html]
 // handplan's planners (pmd, prm, rrtc: in this process, exactly as `handplan
 // bench` runs them) and OMPL's PRM, LazyPRM, RRTConnect and KPIECE1 (each
 // (planner, seed) in a child process of its own) on the same scenarios, seeds
@@ -22,11 +22,13 @@
 
 #include <CLI/CLI.hpp>
 
+#include "bench_plot.hpp"
 #include "bench_report.hpp"
 #include "child_process.hpp"
 #include "naturalness.hpp"
 #include "ompl_query.hpp"
 #include "run_planner.hpp"
+#include "view_page.hpp"
 
 namespace hp = handplan;
 namespace ob = handplan::ompl_bench;
@@ -46,6 +48,9 @@ struct Options {
   std::string log = "handplan-ompl-bench.log";
   std::string csv = "handplan-ompl-bench.csv";
   double time_limit_s = 10.0;
+  std::string plot;      // SVG of the summary table
+  std::string view_run;  // the viewer's page of the first run of handplan's first planner
+  std::string three_dir;
 };
 
 std::string stem(const std::string& path) {
@@ -123,7 +128,7 @@ std::string method_text(const Options& opt, const hp::io::ScenarioFile& s) {
 }
 
 ob::RunRecord run_handplan(const hp::io::ScenarioFile& s, const std::string& planner, std::uint64_t seed,
-                           int* exit_code) {
+                           int* exit_code, const std::string& view_file, const std::string& three_dir) {
   hp::PlannerParams params = s.params;
   params.seed = seed;
   params.mode = hp::EdgeMode::Lazy;  // `handplan bench`'s default mode
@@ -138,6 +143,17 @@ ob::RunRecord run_handplan(const hp::io::ScenarioFile& s, const std::string& pla
     std::cerr << "handplan-ompl-bench: " << s.path << ": " << hp::io::explain_status(s, run) << "\n";
     *exit_code = kExitBadInput;
     return rec;
+  }
+  if (!view_file.empty()) {
+    const hp::view::RunInfo info{planner, "lazy", static_cast<long long>(seed),
+                                 planner == "pmd" ? run.result.dimension : -1, "", false, ""};
+    try {
+      hp::view::write_page(view_file, hp::view::view_data(hp::view::request_for_run(s, run.result, info)), three_dir);
+    } catch (const std::runtime_error& e) {  // ViewError, or LoadError from the limits file
+      std::cerr << "handplan-ompl-bench: --view-run: " << e.what() << "\n";
+      *exit_code = kExitBadInput;
+      return rec;
+    }
   }
   rec.solved = run.result.solved;
   rec.status_enum = rec.solved ? ob::ompl_exact_solution_status() : ob::ompl_abort_status();
@@ -213,6 +229,16 @@ int run(const Options& opt) {
       return kExitBadInput;
     }
   }
+  std::string three_dir;
+  bool view_pending = !opt.view_run.empty();
+  if (view_pending) {
+    try {
+      three_dir = hp::view::find_three_dir(opt.three_dir);
+    } catch (const hp::view::ViewError& e) {
+      std::cerr << "handplan-ompl-bench: --view-run: " << e.what() << "\n";
+      return kExitBadInput;
+    }
+  }
   std::vector<ob::ScenarioRuns> all;
   nlohmann::json rows = nlohmann::json::array();
   std::ostringstream references, threads;
@@ -246,7 +272,8 @@ int run(const Options& opt) {
         const std::uint64_t seed = opt.seed + static_cast<std::uint64_t>(i);
         if (hp::io::known_planner(planner)) {
           int code = kExitOk;
-          pr.runs.push_back(run_handplan(s, planner, seed, &code));
+          pr.runs.push_back(run_handplan(s, planner, seed, &code, view_pending ? opt.view_run : "", three_dir));
+          view_pending = false;
           if (code != kExitOk) return code;
         } else {
           pr.runs.push_back(run_ompl(s, planner, seed, opt));
@@ -280,6 +307,15 @@ int run(const Options& opt) {
     std::cerr << "handplan-ompl-bench: " << e.what() << "\n";
     return kExitBadInput;
   }
+  if (!opt.plot.empty()) {
+    try {
+      hp::io::write_bench_svg_file(rows, "handplan-ompl-bench: " + std::to_string(opt.runs) + " seeds per planner",
+                                   opt.plot);
+    } catch (const std::exception& e) {
+      std::cerr << "handplan-ompl-bench: --plot: " << e.what() << "\n";
+      return kExitBadInput;
+    }
+  }
   if (opt.json) {
     std::cout << rows.dump(2) << "\n";
   } else {
@@ -303,6 +339,10 @@ int main(int argc, char** argv) {
   app.add_option("--csv", opt.csv, "CSV of every run");
   app.add_option("--time-limit", opt.time_limit_s, "OMPL: seconds per query")->check(CLI::PositiveNumber);
   app.add_option("--planners", opt.planners, "Planners to run")->delimiter(',');
+  app.add_option("--plot", opt.plot, "SVG plot of the summary table (median time with p95 whiskers, checks)");
+  app.add_option("--view-run", opt.view_run,
+                 "The viewer's page (handplan view) of the first run of the first of handplan's planners in --planners");
+  app.add_option("--three-dir", opt.three_dir, "The three npm package's folder for --view-run (as handplan view)");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -8,53 +8,17 @@
 #include <string>
 
 #include "scaling_study.hpp"
+#include "svg.hpp"
 
 namespace handplan::scaling {
 namespace {
 
+using svg::esc;
+using svg::fmt;
+
 constexpr double kWidth = 1260, kHeight = 480;
 constexpr double kLeft = 80, kTop = 64, kPlotW = 300, kPlotH = 280, kPanelStep = 410;
 
-std::string esc(const std::string& s) {
-  std::string o;
-  for (char c : s) {
-    if (c == '&') o += "&amp;";
-    else if (c == '<') o += "&lt;";
-    else if (c == '>') o += "&gt;";
-    else if (c == '"') o += "&quot;";
-    else o += c;
-  }
-  return o;
-}
-
-// Coordinates to 0.1 px.
-std::string fmt(double v) {
-  char b[64];
-  std::snprintf(b, sizeof b, "%.1f", v);
-  return b;
-}
-// Tick labels: decades as 1, 10, 1000, 0.1; linear ticks to two places.
-std::string decade_label(double v) {
-  char b[64];
-  if (v >= 1) {
-    std::snprintf(b, sizeof b, "%.0f", v);
-  } else {
-    std::snprintf(b, sizeof b, "%g", v);
-  }
-  return b;
-}
-std::string linear_label(double v) {
-  char b[64];
-  std::snprintf(b, sizeof b, "%.2f", v);
-  return b;
-}
-
-const char* colour(const std::string& planner, int index) {
-  static const std::map<std::string, const char*> known{{"pmd", "#1f77b4"}, {"prm", "#d62728"}, {"rrtc", "#2ca02c"}};
-  static const char* const others[] = {"#9467bd", "#ff7f0e", "#8c564b", "#e377c2"};
-  const auto it = known.find(planner);
-  return it != known.end() ? it->second : others[index % 4];
-}
 const char* dash(int arm_index) {
   static const char* const d[] = {"none", "7,4", "2,3", "10,3,2,3"};
   return d[arm_index % 4];
@@ -73,18 +37,11 @@ void y_range(const Panel& p, const std::vector<ScalingRow>& rows, double& lo, do
     hi = 1.0;
     return;
   }
-  double mn = INFINITY, mx = -INFINITY;
-  for (const auto& r : rows) {
-    const double v = p.value(r);
-    if (std::isfinite(v) && v > 0) {
-      mn = std::min(mn, v);
-      mx = std::max(mx, v);
-    }
-  }
-  if (!std::isfinite(mn)) mn = mx = 1.0;
-  lo = std::floor(std::log10(mn));
-  hi = std::ceil(std::log10(mx));
-  if (hi <= lo) hi = lo + 1;
+  std::vector<double> values;
+  for (const auto& r : rows) values.push_back(p.value(r));
+  const svg::LogAxis axis = svg::log_axis(values);
+  lo = axis.lo;
+  hi = axis.hi;
 }
 
 }  // namespace
@@ -114,11 +71,7 @@ void write_svg(const std::vector<ScalingRow>& rows, const std::string& title, st
       {"Success rate", "solved / runs", false, [](const ScalingRow& r) { return r.success_rate; }},
   };
 
-  out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
-      << "<svg xmlns=\"http://www.w3.org/2000/svg\" version=\"1.1\" width=\"" << kWidth << "\" height=\"" << kHeight
-      << "\" viewBox=\"0 0 " << kWidth << " " << kHeight << "\" font-family=\"sans-serif\" font-size=\"12\">\n"
-      << "<rect x=\"0\" y=\"0\" width=\"" << kWidth << "\" height=\"" << kHeight << "\" fill=\"white\"/>\n"
-      << "<text x=\"" << kWidth / 2 << "\" y=\"26\" text-anchor=\"middle\" font-size=\"16\">" << esc(title) << "</text>\n";
+  svg::begin(out, kWidth, kHeight, title);
 
   for (int pi = 0; pi < 3; ++pi) {
     const Panel& p = panels[pi];
@@ -150,7 +103,7 @@ void write_svg(const std::vector<ScalingRow>& rows, const std::string& title, st
     for (int k = 0; k <= steps; ++k) {
       const double v = p.log_y ? std::pow(10.0, lo + k) : lo + k * (hi - lo) / 4;
       const double y = py(v);
-      const std::string label = p.log_y ? decade_label(v) : linear_label(v);
+      const std::string label = p.log_y ? svg::decade_label(v) : svg::linear_label(v);
       out << "<line x1=\"" << x0 - 5 << "\" y1=\"" << fmt(y) << "\" x2=\"" << x0 << "\" y2=\"" << fmt(y)
           << "\" stroke=\"black\"/>\n"
           << "<line x1=\"" << x0 << "\" y1=\"" << fmt(y) << "\" x2=\"" << x0 + kPlotW << "\" y2=\"" << fmt(y)
@@ -173,12 +126,12 @@ void write_svg(const std::vector<ScalingRow>& rows, const std::string& title, st
         }
       }
       out << "<polyline class=\"series\" data-planner=\"" << esc(planner) << "\" data-arm=\"" << esc(arm)
-          << "\" fill=\"none\" stroke=\"" << colour(planner, pidx) << "\" stroke-width=\"2\" stroke-dasharray=\""
+          << "\" fill=\"none\" stroke=\"" << svg::planner_colour(planner, pidx) << "\" stroke-width=\"2\" stroke-dasharray=\""
           << dash(aidx) << "\" points=\"";
       for (std::size_t i = 0; i < pts.size(); ++i) out << (i ? " " : "") << fmt(pts[i].first) << "," << fmt(pts[i].second);
       out << "\"/>\n";
       for (const auto& [x, y] : pts) {
-        out << "<circle cx=\"" << fmt(x) << "\" cy=\"" << fmt(y) << "\" r=\"3\" fill=\"" << colour(planner, pidx)
+        out << "<circle cx=\"" << fmt(x) << "\" cy=\"" << fmt(y) << "\" r=\"3\" fill=\"" << svg::planner_colour(planner, pidx)
             << "\"/>\n";
       }
     }
@@ -192,12 +145,13 @@ void write_svg(const std::vector<ScalingRow>& rows, const std::string& title, st
     const int pidx = static_cast<int>(std::find(planners.begin(), planners.end(), planner) - planners.begin());
     const int aidx = static_cast<int>(std::find(arms.begin(), arms.end(), arm) - arms.begin());
     out << "<line x1=\"" << lx << "\" y1=\"" << ly << "\" x2=\"" << lx + 30 << "\" y2=\"" << ly << "\" stroke=\""
-        << colour(planner, pidx) << "\" stroke-width=\"2\" stroke-dasharray=\"" << dash(aidx) << "\"/>\n"
+        << svg::planner_colour(planner, pidx) << "\" stroke-width=\"2\" stroke-dasharray=\"" << dash(aidx) << "\"/>\n"
         << "<text x=\"" << lx + 36 << "\" y=\"" << ly + 4 << "\">" << esc(planner + " / " + arm) << "</text>\n";
     lx += 170;
     if (lx > kWidth - 170) lx = kLeft;
   }
-  out << "</g>\n</svg>\n";
+  out << "</g>\n";
+  svg::end(out);
 }
 
 }  // namespace handplan::scaling
