@@ -64,6 +64,38 @@ if(HANDPLAN_BUILD_TOOLS)
   handplan_test_suite(sil LIBS handplan::sim handplan::planner handplan_io handplan_sil_rig LABELS sil)
 endif()
 add_subdirectory(c_api)
+# Host-only tests run by interpreters (none in cross or sanitizer builds): the
+# benchmark plots (Python's standard library), the Python module's unittest,
+# and the viewer in headless Chromium driven by Node (docs/VIEWER.md; exit 77,
+# a skip, without Chromium or playwright-core).
+if(HANDPLAN_BUILD_TOOLS AND NOT CMAKE_CROSSCOMPILING AND NOT HANDPLAN_SANITIZE)
+  find_program(HANDPLAN_TEST_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+  if(HANDPLAN_TEST_PYTHON)
+    set(_hp_ompl_bench "")
+    if(TARGET handplan-ompl-bench)
+      set(_hp_ompl_bench "$<TARGET_FILE:handplan-ompl-bench>")
+    endif()
+    add_test(NAME tools.plots COMMAND ${HANDPLAN_TEST_PYTHON} -m unittest -v test_plots
+             WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/plots)
+    set_tests_properties(tools.plots PROPERTIES LABELS "tools" TIMEOUT 300 ENVIRONMENT
+      "HANDPLAN_CLI=$<TARGET_FILE:handplan>;HANDPLAN_OMPL_BENCH=${_hp_ompl_bench};HANDPLAN_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+  endif()
+  if(TARGET handplan_python)
+    add_test(NAME python.bindings COMMAND ${HANDPLAN_PYTHON} -m unittest -v test_handplan
+             WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/python)
+    set_tests_properties(python.bindings PROPERTIES LABELS "python" TIMEOUT 300 ENVIRONMENT
+      "PYTHONPATH=${PROJECT_BINARY_DIR}/python;HANDPLAN_CLI=$<TARGET_FILE:handplan>;HANDPLAN_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+  endif()
+  find_program(HANDPLAN_NODE node)
+  if(HANDPLAN_NODE)
+    add_test(NAME viewer.chromium
+             COMMAND ${HANDPLAN_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/viewer/viewer_test.mjs --handplan $<TARGET_FILE:handplan>
+                     --source ${PROJECT_SOURCE_DIR} --out ${PROJECT_BINARY_DIR}/viewer-test)
+    set_tests_properties(viewer.chromium PROPERTIES LABELS "viewer" SKIP_RETURN_CODE 77 TIMEOUT 180)
+  else()
+    message(STATUS "viewer test: no node, not registered")
+  endif()
+endif()
 # The 1 kHz controller process, run for real (it sleeps on the wall clock: the
 # default scenario takes ~9 s); exit 0 = goal reached without contact.
 if(HANDPLAN_BUILD_TOOLS)

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Sets up, builds and runs every test (what CI runs, .ci/run):
-#   1. the release build (-Werror) and every suite (ctest);
+#   1. the release build (-Werror) and every suite (ctest), the viewer's test
+#      in Debian's headless chromium and the Python module's tests among them;
 #   2. the core's suites again under AddressSanitizer + UndefinedBehaviorSanitizer;
 #   3. the cross builds (tools/cross/run_cross.sh, docs/CROSS.md): every suite
 #      for aarch64 and armhf Linux under qemu-user, and the Cortex-M7 firmware
@@ -15,7 +16,7 @@
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 cd "$here"
-tools/setup.sh
+tools/setup.sh --browser
 jobs=$(nproc)
 
 build_and_test() {

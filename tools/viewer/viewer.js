@@ -101,6 +101,10 @@
   const contactMaterial = new THREE.MeshLambertMaterial({ color: data.colours.contact });
   const ghostMaterial = new THREE.MeshLambertMaterial({ color: data.colours.robot, transparent: true, opacity: 0.22, depthWrite: false });
   const robotMeshes = data.robot.shapes.map((s) => { const m = meshOf(s.shape, robotMaterial); scene.add(m); return m; });
+  // The shapes of the first contact also drawn over everything (no depth
+  // test): a finger inside an obstacle stays visible.
+  const contactOverlay = new THREE.MeshBasicMaterial({ color: data.colours.contact, depthTest: false, transparent: true, opacity: 0.75 });
+  const overlays = robotMeshes.map((m) => { const o = new THREE.Mesh(m.geometry, contactOverlay); o.renderOrder = 10; o.visible = false; scene.add(o); return o; });
   const ghost = new THREE.Group();
   data.robot.shapes.forEach((s, i) => { const m = meshOf(s.shape, ghostMaterial); place(m, data.goal_poses, 7 * i); ghost.add(m); });
   scene.add(ghost);
@@ -183,6 +187,8 @@
     robotMeshes.forEach((m, i) => {
       const red = atContact && (i === contact.contact.a || (contact.contact.kind === 'self' && i === contact.contact.b));
       m.material = red ? contactMaterial : robotMaterial;
+      overlays[i].visible = !!red;
+      if (red) { overlays[i].position.copy(m.position); overlays[i].quaternion.copy(m.quaternion); }
     });
     obstacleMeshes.forEach((m, i) => {
       m.material = atContact && contact.contact.kind === 'scene' && i === contact.contact.b ? contactMaterial : obstacleMaterials[i];
