@@ -199,7 +199,8 @@ async function openPage(file) {
   page.on('request', (r) => { if (!r.url().startsWith('file:') && !r.url().startsWith('data:')) errors.push('request: ' + r.url()); });
   await page.goto(pathToFileURL(file).href);
   await page.waitForSelector('body[data-frame-ready]', { timeout: 30000 });
-  await page.evaluate(() => { window.handplanView.setGhost(false); window.handplanView.resetCamera(); });
+  // The checks below are on the collision shapes alone; the visual meshes' own check turns them on.
+  await page.evaluate(() => { window.handplanView.setGhost(false); window.handplanView.setLayers({ visual: false }); window.handplanView.resetCamera(); });
   return { page, errors };
 }
 async function shot(page, t, name) {
@@ -247,6 +248,20 @@ try {
     const elsewhere = countIn(start, all, (x, y) => !inside(grow(boxStart, 3, width, height), x, y) && !inside(grow(boxEnd, 3, width, height), x, y) && differs(x, y));
     check(changed > 500, `start and end frames differ where the robot moved: ${changed} pixels`);
     check(elsewhere === 0, `and nowhere else: ${elsewhere} pixels`);
+    // The visual meshes, where the robot file names ones that exist (the SAH's are in ../shared).
+    if (data.visual.available) {
+      await page.evaluate(() => window.handplanView.setLayers({ visual: true }));
+      const withMeshes = await shot(page, 0, 'viewer-start-meshes.png');
+      await page.evaluate(() => window.handplanView.setLayers({ visual: false }));
+      const px = (img, x, y) => 4 * (y * img.width + x);
+      const meshDiff = (x, y) => { const i = px(start, x, y); return Math.abs(start.px[i] - withMeshes.px[i]) + Math.abs(start.px[i + 1] - withMeshes.px[i + 1]) + Math.abs(start.px[i + 2] - withMeshes.px[i + 2]) > 30; };
+      const hand = data.robot.shapes.reduce((b, sh, i) => (sh.hand ? union(b, projectedBox(project, sh.shape, data.frames.poses[0], 7 * i, width, height)) : b), null);
+      const onHand = countIn(start, grow(hand, 8, width, height), meshDiff);
+      const offHand = countIn(start, { x0: 0, y0: 0, x1: width - 1, y1: height - 1 }, (x, y) => !inside(grow(hand, 8, width, height), x, y) && meshDiff(x, y));
+      check(onHand > 200 && offHand === 0, `the visual meshes (${data.visual.meshes.length} meshes, ${data.visual.instances.length} links) draw over the hand: ${onHand} pixels changed there, ${offHand} elsewhere`);
+    } else {
+      console.log(`note visual meshes not drawn: ${data.visual.reason}`);
+    }
     const readout = await page.locator('#readout').textContent();
     check(/waypoint \d+ of \d+/.test(readout) && /t = /.test(readout), `the readout shows time and waypoint: "${readout}"`);
     const planner = await page.locator('#planner').textContent();

@@ -80,6 +80,7 @@ std::unique_ptr<RobotModel> load_robot(const std::string& path, RobotInfo* info_
   set_name(robot->name, top.string("name"), top, "name");
   top.string_or("description", "");
   top.string_or("provenance", "");
+  if (const auto* visual = top.find("visual_meshes")) info.visual_meshes = *visual;
   top.string_or("convention", "");
   if (top.string("length_unit") != "m") top.fail("length_unit", "\"m\" (lengths in metres)");
   info.angle_unit = top.string("angle_unit");

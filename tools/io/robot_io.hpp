@@ -25,6 +25,9 @@ struct RobotInfo {
   // optional "planner" block applied (scenarios start from these).
   PlannerParams planner;
   bool has_planner_defaults = false;
+  // The optional "visual_meshes" block as written (null without one): meshes
+  // to draw per frame, which only the viewer reads (tools/view/visual_meshes).
+  nlohmann::json visual_meshes;
 };
 
 // The folders searched for robot names: the source tree's config/robots, then

@@ -10,7 +10,7 @@ add_custom_command(OUTPUT ${_assets_hpp}
           -P ${CMAKE_CURRENT_SOURCE_DIR}/embed_assets.cmake
   DEPENDS ${_viewer_src}/viewer.html ${_viewer_src}/viewer.js ${CMAKE_CURRENT_SOURCE_DIR}/embed_assets.cmake
   COMMENT "Embedding the viewer's page and script")
-add_library(handplan_view STATIC view_data.cpp view_page.cpp ${_assets_hpp})
+add_library(handplan_view STATIC view_data.cpp view_page.cpp visual_meshes.cpp ${_assets_hpp})
 target_include_directories(handplan_view PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
                            PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(handplan_view PUBLIC handplan_io)

@@ -11,6 +11,7 @@
 #include "limits_io.hpp"
 #include "mesh_fit.hpp"
 #include "validate_path.hpp"
+#include "visual_meshes.hpp"
 
 namespace handplan::view {
 namespace {
@@ -240,6 +241,26 @@ nlohmann::json view_data(const ViewRequest& req) {
   }
   out["robot"] = {{"name", robot.name.c_str()}, {"shapes", shapes}};
 
+  // Visual meshes, where the robot file names ones that exist; their poses
+  // are their frames' (frames.visual_poses, one 7-number pose per instance).
+  const VisualMeshes visual = load_visual_meshes(robot, s.robot_info);
+  if (visual.available) {
+    nlohmann::json meshes = nlohmann::json::array(), instances = nlohmann::json::array();
+    for (const auto& m : visual.meshes) {
+      nlohmann::json verts = nlohmann::json::array();
+      for (double x : m.vertices) verts.push_back(std::round(x * 1e5) / 1e5);  // 10 micrometres
+      meshes.push_back({{"file", m.file}, {"vertices", verts}, {"triangles", m.triangles}});
+    }
+    for (const auto& in : visual.instances) {
+      instances.push_back({{"frame", robot.frames[static_cast<std::size_t>(in.frame)].name.c_str()}, {"mesh", in.mesh}});
+    }
+    out["visual"] = {{"available", true}, {"dir", visual.dir}, {"meshes", meshes}, {"instances", instances}};
+  } else if (visual.declared) {
+    out["visual"] = {{"available", false}, {"reason", visual.missing_reason}};
+  } else {
+    out["visual"] = {{"available", false}, {"reason", "the robot file names no visual meshes"}};
+  }
+
   // The frames: fixed steps in time, every waypoint and the first contact.
   std::vector<double> times;
   const double duration = timing.duration();
@@ -287,6 +308,9 @@ nlohmann::json view_data(const ViewRequest& req) {
               times.end());
 
   auto poses = std::make_unique<FramePoses>();
+  auto visual_poses = [&](nlohmann::json& row) {
+    for (const auto& in : visual.instances) append_pose(poses->world[static_cast<std::size_t>(in.frame)], row);
+  };
   auto shape_poses = [&](const DofVector& q, nlohmann::json& row) {
     forward_kinematics(robot, q, *poses);
     for (int i = 0; i < robot.shape_count; ++i) {
@@ -297,23 +321,28 @@ nlohmann::json view_data(const ViewRequest& req) {
     }
   };
   nlohmann::json t_json = nlohmann::json::array(), seg_json = nlohmann::json::array(), u_json = nlohmann::json::array(),
-                 pose_rows = nlohmann::json::array();
+                 pose_rows = nlohmann::json::array(), visual_rows = nlohmann::json::array();
   for (double t : times) {
     int seg = 0;
     double u = 0.0;
     const DofVector q = timing.at(t, &seg, &u);
     nlohmann::json row = nlohmann::json::array();
     shape_poses(q, row);
+    nlohmann::json vrow = nlohmann::json::array();
+    visual_poses(vrow);
+    visual_rows.push_back(vrow);
     t_json.push_back(t);
     seg_json.push_back(seg);
     u_json.push_back(rounded(u));
     pose_rows.push_back(row);
   }
-  out["frames"] = {{"t", t_json}, {"segment", seg_json}, {"u", u_json}, {"poses", pose_rows}};
+  out["frames"] = {{"t", t_json}, {"segment", seg_json}, {"u", u_json}, {"poses", pose_rows}, {"visual_poses", visual_rows}};
   out["waypoints"] = waypoints;
-  nlohmann::json goal = nlohmann::json::array();
+  nlohmann::json goal = nlohmann::json::array(), goal_visual = nlohmann::json::array();
   shape_poses(s.goal.q, goal);
+  visual_poses(goal_visual);
   out["goal_poses"] = goal;
+  out["goal_visual_poses"] = goal_visual;
 
   // A fixed camera that sees everything: above and in front of the robot's
   // base, aimed at the centre of the box that holds the scene and every pose.

@@ -109,6 +109,30 @@
   data.robot.shapes.forEach((s, i) => { const m = meshOf(s.shape, ghostMaterial); place(m, data.goal_poses, 7 * i); ghost.add(m); });
   scene.add(ghost);
 
+  // Visual meshes, translucent over the collision shapes, placed by their frames.
+  const visual = data.visual;
+  const visualMaterial = new THREE.MeshLambertMaterial({ color: 0xb0b0b0, transparent: true, opacity: 0.5, depthWrite: false, side: THREE.DoubleSide });
+  const visualGeometries = visual.available ? visual.meshes.map((m) => {
+    const g = new THREE.BufferGeometry();
+    g.setAttribute('position', new THREE.Float32BufferAttribute(m.vertices, 3));
+    g.setIndex(m.triangles);
+    g.computeVertexNormals();
+    return g;
+  }) : [];
+  const visualMeshes = visual.available ? visual.instances.map((inst) => { const m = new THREE.Mesh(visualGeometries[inst.mesh], visualMaterial); m.renderOrder = 5; scene.add(m); return m; }) : [];
+  const layerCollision = byId('layer-collision'), layerVisual = byId('layer-visual');
+  if (!visual.available) {
+    layerVisual.checked = false;
+    layerVisual.disabled = true;
+    setText('visual-note', visual.reason);
+  }
+  function applyLayers() {
+    robotMeshes.forEach((m) => { m.visible = layerCollision.checked; });
+    visualMeshes.forEach((m) => { m.visible = layerVisual.checked; });
+  }
+  layerCollision.addEventListener('change', () => { applyLayers(); render(); });
+  layerVisual.addEventListener('change', () => { applyLayers(); render(); });
+
   // ---- the camera and its controls (orbit about the target, zoom) ----------
   const cam = data.camera;
   const camera = new THREE.PerspectiveCamera(cam.fov_deg, 1, cam.near, cam.far);
@@ -116,6 +140,7 @@
   const target = new THREE.Vector3(cam.target[0], cam.target[1], cam.target[2]);
   const orbit = { radius: 1, azimuth: 0, elevation: 0 };
   function resetCamera() {
+    target.set(cam.target[0], cam.target[1], cam.target[2]);
     const off = new THREE.Vector3(cam.position[0], cam.position[1], cam.position[2]).sub(target);
     orbit.radius = off.length();
     orbit.azimuth = Math.atan2(off.y, off.x);
@@ -131,14 +156,27 @@
     camera.near = Math.max(cam.near * orbit.radius / 10, 1e-4);
     camera.updateProjectionMatrix();
   }
+  // Drag: orbit; shift-drag or the right button: pan the target in the view plane.
   let drag = null;
-  canvas.addEventListener('pointerdown', (e) => { drag = { x: e.clientX, y: e.clientY }; canvas.setPointerCapture(e.pointerId); });
+  canvas.addEventListener('contextmenu', (e) => e.preventDefault());
+  canvas.addEventListener('pointerdown', (e) => {
+    drag = { x: e.clientX, y: e.clientY, pan: e.shiftKey || e.button === 2 };
+    canvas.setPointerCapture(e.pointerId);
+  });
   canvas.addEventListener('pointerup', () => { drag = null; });
   canvas.addEventListener('pointermove', (e) => {
     if (!drag) return;
-    orbit.azimuth -= (e.clientX - drag.x) * 0.008;
-    orbit.elevation = Math.min(1.55, Math.max(-1.55, orbit.elevation + (e.clientY - drag.y) * 0.008));
-    drag = { x: e.clientX, y: e.clientY };
+    const dx = e.clientX - drag.x, dy = e.clientY - drag.y;
+    if (drag.pan) {
+      const perPixel = 2 * orbit.radius * Math.tan((camera.fov * Math.PI) / 360) / Math.max(canvas.clientHeight, 1);
+      const right = new THREE.Vector3().setFromMatrixColumn(camera.matrixWorld, 0);
+      const up = new THREE.Vector3().setFromMatrixColumn(camera.matrixWorld, 1);
+      target.addScaledVector(right, -dx * perPixel).addScaledVector(up, dy * perPixel);
+    } else {
+      orbit.azimuth -= dx * 0.008;
+      orbit.elevation = Math.min(1.55, Math.max(-1.55, orbit.elevation + dy * 0.008));
+    }
+    drag = { x: e.clientX, y: e.clientY, pan: drag.pan };
     applyCamera();
     render();
   });
@@ -179,6 +217,14 @@
       m.position.set(pa[j] + a * (pb[j] - pa[j]), pa[j + 1] + a * (pb[j + 1] - pa[j + 1]), pa[j + 2] + a * (pb[j + 2] - pa[j + 2]));
       qa.set(pa[j + 3], pa[j + 4], pa[j + 5], pa[j + 6]);
       qb.set(pb[j + 3], pb[j + 4], pb[j + 5], pb[j + 6]);
+      m.quaternion.copy(qa).slerp(qb, a);
+    });
+    const va = frames.visual_poses[k], vb = frames.visual_poses[k1];
+    visualMeshes.forEach((m, i) => {
+      const j = 7 * i;
+      m.position.set(va[j] + a * (vb[j] - va[j]), va[j + 1] + a * (vb[j + 1] - va[j + 1]), va[j + 2] + a * (vb[j + 2] - va[j + 2]));
+      qa.set(va[j + 3], va[j + 4], va[j + 5], va[j + 6]);
+      qb.set(vb[j + 3], vb[j + 4], vb[j + 5], vb[j + 6]);
       m.quaternion.copy(qa).slerp(qb, a);
     });
     // Red at the first contact: when the nearest frame is the contact's.
@@ -252,9 +298,17 @@
     setTime: (t) => { setPlaying(false); showTime(t); return frameNumber; },
     resetCamera: () => { resetCamera(); render(); return frameNumber; },
     setGhost: (on) => { ghost.visible = !!on; render(); return frameNumber; },
+    setLayers: (layers) => {
+      if ('collision' in layers) layerCollision.checked = !!layers.collision;
+      if ('visual' in layers) layerVisual.checked = !!layers.visual && visual.available;
+      applyLayers();
+      render();
+      return frameNumber;
+    },
     contactTime: contact ? contact.t : null,
     duration: duration,
   };
+  applyLayers();
   resetCamera();
   showTime(0);
 })();
