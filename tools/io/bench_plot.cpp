@@ -14,7 +14,7 @@ namespace {
 using svg::esc;
 using svg::fmt;
 
-constexpr double kLeft = 80, kTop = 64, kPlotH = 280, kGap = 110, kSlot = 22, kGroupPad = 24;
+constexpr double kLeft = 80, kTop = 64, kPlotH = 280, kGap = 110, kSlot = 26, kGroupPad = 24;
 
 double number(const nlohmann::json& row, const char* key) {
   return row.contains(key) && row[key].is_number() ? row[key].get<double>() : std::nan("");
@@ -44,7 +44,10 @@ void write_bench_svg(const nlohmann::json& rows, const std::string& title, std::
     if (std::find(series.begin(), series.end(), se) == series.end()) series.push_back(se);
     if (std::find(planners.begin(), planners.end(), pl) == planners.end()) planners.push_back(pl);
   }
-  const double group_w = static_cast<double>(series.size()) * kSlot + kGroupPad;
+  // A group is wide enough for its marks and for its scenario's name under them (~7 px a character).
+  std::size_t longest = 0;
+  for (const auto& sc : scenarios) longest = std::max(longest, sc.size());
+  const double group_w = std::max(static_cast<double>(series.size()) * kSlot + kGroupPad, 7.0 * static_cast<double>(longest) + 16);
   const double plot_w = std::max(260.0, group_w * static_cast<double>(scenarios.size()));
   const double width = kLeft + 2 * plot_w + kGap + 40;
   const double legend_rows = std::ceil(static_cast<double>(series.size()) / 4.0);
@@ -97,7 +100,7 @@ void write_bench_svg(const nlohmann::json& rows, const std::string& title, std::
         const std::string pl = text(r, "planner");
         const int pidx = static_cast<int>(std::find(planners.begin(), planners.end(), pl) - planners.begin());
         const char* colour = svg::planner_colour(pl, pidx);
-        const double x = gx + kGroupPad / 2 + (si + 0.5) * kSlot;
+        const double x = gx + (group_w - static_cast<double>(series.size()) * kSlot) / 2 + (si + 0.5) * kSlot;
         const double m = number(r, p.key) * p.scale;
         const double rate = number(r, "success_rate");
         out << "<g class=\"series\" data-scenario=\"" << esc(scenarios[g]) << "\" data-planner=\"" << esc(se) << "\">";
