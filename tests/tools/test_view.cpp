@@ -150,7 +150,7 @@ TEST_CASE("view page: the three.js transform knows three's build layout and refu
   CHECK_THROWS_AS(view::find_three_dir((dir / "nothing").string()), view::ViewError);
 }
 
-TEST_CASE("handplan view: writes the page; without three.js or with a bad result it exits 2 naming why") {
+TEST_CASE("handplan view: writes the page, and exits 2 naming why without three.js or with a bad result") {
   const std::string cli = HANDPLAN_CLI;
   const std::string scen = scenario_file("iros09-scenario1");
   const std::string out = test::scratch_path("view.html");
