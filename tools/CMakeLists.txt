@@ -7,16 +7,23 @@ find_package(CLI11 REQUIRED)
 file(GLOB _io_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/io/*.cpp)
 add_library(handplan_io STATIC ${_io_srcs})
 target_include_directories(handplan_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/io)
-target_link_libraries(handplan_io PUBLIC handplan::planner nlohmann_json::nlohmann_json)
+target_link_libraries(handplan_io PUBLIC handplan::planner handplan::hal nlohmann_json::nlohmann_json)
 target_compile_definitions(handplan_io PRIVATE
   HANDPLAN_SOURCE_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config"
   HANDPLAN_INSTALL_DATA_DIR="${CMAKE_INSTALL_FULL_DATADIR}/handplan")
 handplan_strict_warnings(handplan_io)
 
+# handplan_options: strict, ranged command-line numbers (CLI11), shared by the
+# handplan command and handplan-controller.
+add_library(handplan_options STATIC ${CMAKE_CURRENT_SOURCE_DIR}/options/range_options.cpp)
+target_include_directories(handplan_options PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/options)
+target_link_libraries(handplan_options PUBLIC handplan_io CLI11::CLI11)
+handplan_strict_warnings(handplan_options)
+
 # The handplan command.
 file(GLOB _cli_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 add_executable(handplan ${_cli_srcs})
-target_link_libraries(handplan PRIVATE handplan_io CLI11::CLI11)
+target_link_libraries(handplan PRIVATE handplan_io handplan_options CLI11::CLI11)
 target_compile_definitions(handplan PRIVATE HANDPLAN_CLI_VERSION="${PROJECT_VERSION}" HANDPLAN_CLI_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
 handplan_strict_warnings(handplan)
 install(TARGETS handplan RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
@@ -28,7 +35,7 @@ target_include_directories(handplan_sil_rig PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/c
 target_link_libraries(handplan_sil_rig PUBLIC handplan_io handplan::firmware_api handplan::sim)
 handplan_strict_warnings(handplan_sil_rig)
 add_executable(handplan-controller ${CMAKE_CURRENT_SOURCE_DIR}/controller/handplan_controller.cpp)
-target_link_libraries(handplan-controller PRIVATE handplan_sil_rig CLI11::CLI11)
+target_link_libraries(handplan-controller PRIVATE handplan_sil_rig handplan_options CLI11::CLI11)
 target_compile_definitions(handplan-controller PRIVATE HANDPLAN_CONTROLLER_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
 handplan_strict_warnings(handplan-controller)
 

@@ -44,6 +44,7 @@ enum class Motion : std::uint8_t { Hold, Follow, Stop };
 struct Context {
   // ---- configuration (init) ----
   RobotModel robot;
+  PlannerParams planner_defaults;  // handplan_robot::planner
   hal::RobotHal devices;
   MotionLimits limits;
   double period = 1e-3;
@@ -462,6 +463,7 @@ handplan_status handplan_init(const handplan_config* config) {
 
   Context* c = new (g_storage) Context();
   c->robot = config->robot->model;
+  c->planner_defaults = config->robot->planner;
   c->devices = config->hal->devices;
   c->dofs = c->robot.dof_count;
   c->period = config->period;
@@ -581,6 +583,7 @@ handplan_status handplan_plan_begin(const handplan_plan_request* request) {
     for (int i = 0; i < c.dofs; ++i) moved = std::fmax(moved, std::fabs(projected[i] - c.q[static_cast<std::size_t>(i)]));
     for (int i = 0; i < c.dofs; ++i) r.start[i] = moved <= c.start_tolerance ? projected[i] : c.q[static_cast<std::size_t>(i)];
   }
+  r.params = c.planner_defaults;
   r.params.seed = request->seed;
   r.params.max_checks = request->max_checks;
   r.params.max_dimension = request->max_dimension;

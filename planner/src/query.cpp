@@ -25,11 +25,20 @@ struct JointMetric {
 };
 }  // namespace
 
+std::int64_t smoothing_check_budget(const ConfigChecker& checker, const PlannerParams& params,
+                                    int* max_attempts) noexcept {
+  if (params.max_checks <= 0) return 0;
+  const std::int64_t left = params.max_checks - checker.checks();
+  if (left <= 0) *max_attempts = 0;  // the budget is spent: return the path unsmoothed
+  return left > 0 ? left : 0;
+}
+
 void finish_path(ConfigChecker& checker, const PlannerParams& params, Rng& rng, PlanResult& result) noexcept {
   if (params.smoothing && result.path.size() > 2) {
     LocalPlanner<CheckerValidity> local(CheckerValidity{&checker}, params.edge_resolution);
     ShortcutOptions options;
     options.max_attempts = params.smoothing_attempts;
+    options.max_checks = smoothing_check_budget(checker, params, &options.max_attempts);
     const ShortcutResult sr = shortcut_path(result.path, local, rng, options);
     result.smoothed = sr.status == Status::Ok && sr.shortcuts > 0;
   }

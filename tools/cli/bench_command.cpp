@@ -8,7 +8,10 @@
 #include <iostream>
 #include <memory>
 
+#include <limits>
+
 #include "commands.hpp"
+#include "range_options.hpp"
 #include "naturalness.hpp"
 #include "run_planner.hpp"
 
@@ -64,11 +67,12 @@ int run_bench(BenchOptions opt) {
       s = io::load_scenario(file);
     } catch (const io::LoadError& e) {
       std::cerr << "handplan bench: " << e.what() << "\n";
-      return kExitBadInput;
+      return exit_for_load_error(e);
     }
     for (const auto& planner : opt.planners) {
       if (!io::known_planner(planner)) {
-        std::cerr << "handplan bench: --planners: expected names from " << io::planner_names() << ", got '" << planner << "'\n";
+        std::cerr << "handplan bench: --planners: expected names from " << io::planner_names() << ", got "
+                  << io::printable(planner) << "\n";
         return kExitBadInput;
       }
       for (const auto& mode : opt.modes) {
@@ -144,7 +148,7 @@ void add_bench_command(CLI::App& app) {
   cmd->add_option("scenarios", opt->scenarios, "Scenario files (default: both paper scenarios)");
   cmd->add_option("--planners", opt->planners, "Planners to run: pmd, prm, rrtc")->delimiter(',');
   cmd->add_option("--modes", opt->modes, "Edge modes: paper, lazy")->delimiter(',')->check(CLI::IsMember({"paper", "lazy"}));
-  cmd->add_option("--runs", opt->runs, "Seeds 1..N")->check(CLI::PositiveNumber);
+  options::add_int_option(*cmd, "--runs", opt->runs, 1, std::numeric_limits<int>::max(), "Seeds 1..N (default 20)");
   cmd->add_flag("--json", opt->json, "Print one JSON array of rows on stdout");
   cmd->callback([opt] { set_exit_code(run_bench(*opt)); });
 }

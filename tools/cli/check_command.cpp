@@ -26,7 +26,7 @@ int run_check(const CheckOptions& opt) {
     s = io::load_scenario(opt.scenario);
   } catch (const io::LoadError& e) {
     std::cerr << "handplan check: " << e.what() << "\n";
-    return kExitBadInput;
+    return exit_for_load_error(e);
   }
   for (const auto& [which, cfg] : {std::pair{"start", &s.start}, std::pair{"goal", &s.goal}}) {
     std::string problem = io::range_violation(s, *cfg, which);
@@ -40,6 +40,9 @@ int run_check(const CheckOptions& opt) {
   const Status st = world->init(s.robot.get(), s.scene.get());
   if (st != Status::Ok) {
     std::cerr << "handplan check: " << s.path << ": the collision world rejected the robot/scene: " << status_name(st)
+              << (st == Status::CapacityExhausted
+                      ? " (more than kMaxSelfPairs = " + std::to_string(kMaxSelfPairs) + " self pairs of one kind)"
+                      : std::string(" (a frame of the hand not below the hand root?)"))
               << "\n";
     return st == Status::CapacityExhausted ? kExitCapacity : kExitBadInput;
   }

@@ -5,6 +5,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include "json_reader.hpp"
+
 namespace handplan::cli {
 
 inline constexpr int kExitOk = 0;
@@ -16,6 +18,12 @@ void add_check_command(CLI::App& app);
 void add_plan_command(CLI::App& app);
 void add_validate_command(CLI::App& app);
 void add_bench_command(CLI::App& app);
+
+// The exit code of a file that does not load: 3 for an input beyond a
+// compiled capacity (io::CapacityError), 2 otherwise.
+inline int exit_for_load_error(const io::LoadError& e) {
+  return dynamic_cast<const io::CapacityError*>(&e) != nullptr ? kExitCapacity : kExitBadInput;
+}
 
 void set_exit_code(int code);
 int exit_code();

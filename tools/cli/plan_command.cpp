@@ -1,10 +1,13 @@
 // handplan plan SCENARIO [--planner pmd|prm|rrtc] [--mode paper|lazy] [--seed N] [--json] [--out FILE]
-#include <fstream>
+#include <cstdint>
 #include <iomanip>
 #include <iostream>
+#include <limits>
 #include <memory>
 
 #include "commands.hpp"
+#include "output_file.hpp"
+#include "range_options.hpp"
 #include "result_io.hpp"
 #include "run_planner.hpp"
 
@@ -15,7 +18,8 @@ struct PlanOptions {
   std::string scenario;
   std::string planner = "pmd";
   std::string mode;
-  long long seed = -1;
+  std::int64_t seed = 0;
+  bool seed_given = false;
   bool json = false;
   bool no_smoothing = false;
   std::string out;
@@ -58,7 +62,7 @@ int run_plan(const PlanOptions& opt) {
     s = io::load_scenario(opt.scenario);
   } catch (const io::LoadError& e) {
     std::cerr << "handplan plan: " << e.what() << "\n";
-    return kExitBadInput;
+    return exit_for_load_error(e);
   }
   if (!io::known_planner(opt.planner)) {
     std::cerr << "handplan plan: --planner: expected one of " << io::planner_names() << ", got '" << opt.planner << "'\n";
@@ -66,7 +70,7 @@ int run_plan(const PlanOptions& opt) {
   }
   PlannerParams params = s.params;
   if (!opt.mode.empty()) params.mode = opt.mode == "paper" ? EdgeMode::Paper : EdgeMode::Lazy;
-  if (opt.seed >= 0) params.seed = static_cast<std::uint64_t>(opt.seed);
+  if (opt.seed_given) params.seed = static_cast<std::uint64_t>(opt.seed);
   if (opt.no_smoothing) params.smoothing = false;
   io::PlanRun& run = io::run_planner(s, opt.planner, params);
   io::ResultMeta meta{opt.planner, params.mode == EdgeMode::Paper ? "paper" : "lazy", params.seed, run.time_us};
@@ -77,12 +81,12 @@ int run_plan(const PlanOptions& opt) {
   if (run.world == nullptr) return code;
   const nlohmann::json j = io::result_json(s, *run.world, run.result, meta);
   if (!opt.out.empty()) {
-    std::ofstream f(opt.out);
-    if (!f) {
-      std::cerr << "handplan plan: --out: cannot write '" << opt.out << "'\n";
+    const std::string problem = io::write_text_file(
+        opt.out, j.dump(2) + "\n", {s.path, s.robot_info.path, s.robot_info.geometry_path});
+    if (!problem.empty()) {
+      std::cerr << "handplan plan: --out: " << problem << "\n";
       return kExitBadInput;
     }
-    f << j.dump(2) << "\n";
   }
   if (opt.json) {
     std::cout << j.dump(2) << "\n";
@@ -102,10 +106,12 @@ void add_plan_command(CLI::App& app) {
       ->check(CLI::IsMember({"pmd", "prm", "rrtc"}));
   cmd->add_option("--mode", opt->mode, "Edge checking: paper (when added) or lazy (along candidate paths)")
       ->check(CLI::IsMember({"paper", "lazy"}));
-  cmd->add_option("--seed", opt->seed, "Random seed (overrides planner.seed)")->check(CLI::NonNegativeNumber);
+  options::add_integer_option(*cmd, "--seed", opt->seed, 0, std::numeric_limits<std::int64_t>::max(),
+                              "Random seed (overrides planner.seed)")
+      ->each([opt](const std::string&) { opt->seed_given = true; });
   cmd->add_flag("--no-smoothing", opt->no_smoothing, "Return the roadmap path without shortcut smoothing");
   cmd->add_flag("--json", opt->json, "Print only the result JSON on stdout (messages go to stderr)");
-  cmd->add_option("--out", opt->out, "Also write the result JSON to this file");
+  cmd->add_option("--out", opt->out, "Also write the result JSON to this file (not one of the run's inputs)");
   cmd->callback([opt] { set_exit_code(run_plan(*opt)); });
 }
 

@@ -1,8 +1,10 @@
 // handplan validate SCENARIO RESULT.json: re-check a result's path densely.
 #include <iostream>
+#include <sstream>
 #include <memory>
 
 #include "commands.hpp"
+#include "range_options.hpp"
 #include "result_io.hpp"
 #include "validate_path.hpp"
 
@@ -23,7 +25,7 @@ int run_validate(const ValidateOptions& opt) {
     path = io::read_result_path(opt.result, s);
   } catch (const io::LoadError& e) {
     std::cerr << "handplan validate: " << e.what() << "\n";
-    return kExitBadInput;
+    return exit_for_load_error(e);
   }
   if (path.empty()) {
     std::cerr << "handplan validate: " << opt.result << ": the path is empty\n";
@@ -36,9 +38,23 @@ int run_validate(const ValidateOptions& opt) {
   }
   const double resolution = opt.resolution > 0.0 ? opt.resolution : io::default_validate_resolution(s.robot_info);
   const io::PathCheck check = io::validate_path(*s.robot, *s.scene, path, resolution);
+  if (check.refused) {
+    std::cerr << "handplan validate: --resolution: " << check.reason << "\n";
+    return kExitBadInput;
+  }
   if (!check.valid) {
+    std::string reason = check.reason;
+    if (check.bad_dof >= 0) {
+      // In the scenario's unit, as its start and goal are written.
+      const double f = 1.0 / io::angle_to_rad(s);
+      const DofModel& d = s.robot->dofs[static_cast<std::size_t>(check.bad_dof)];
+      std::ostringstream m;
+      m << "out of range: " << d.name.c_str() << " = " << check.bad_value * f << " " << s.angle_unit << " (range "
+        << d.lower * f << " .. " << d.upper * f << " " << s.angle_unit << ")";
+      reason = m.str();
+    }
     std::cerr << "handplan validate: invalid: segment " << check.bad_segment << " (waypoint " << check.bad_segment
-              << " -> " << check.bad_segment + 1 << ") at t = " << check.bad_t << ": " << check.reason << "\n";
+              << " -> " << check.bad_segment + 1 << ") at t = " << check.bad_t << ": " << reason << "\n";
     return kExitNoPath;
   }
   std::cout << "valid: " << path.size() << " waypoints, " << check.samples << " samples at resolution "
@@ -53,10 +69,10 @@ void add_validate_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("validate", "Re-check a result's path densely against the scenario");
   cmd->add_option("scenario", opt->scenario, "Scenario file")->required();
   cmd->add_option("result", opt->result, "Result JSON (handplan plan --json, or the firmware's)")->required();
-  cmd->add_option("--resolution", opt->resolution,
-                  "Largest step of any DOF between samples (normalized units; default: 0.002, scaled by the "
-                  "robot's edge resolution against 0.01)")
-      ->check(CLI::PositiveNumber);
+  options::add_real_option(*cmd, "--resolution", opt->resolution, options::RealRange{0.0, 1.0, true, false},
+                           "Largest step of any DOF between samples, in normalized units (default: 0.002, scaled by "
+                           "the robot's edge resolution against 0.01); refused when the path would need more than "
+                           "10^7 samples");
   cmd->callback([opt] { set_exit_code(run_validate(*opt)); });
 }
 

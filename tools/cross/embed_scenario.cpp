@@ -215,6 +215,7 @@ void write_source(std::ostream& o, const std::string& ns, const std::string& fro
     o << "  robot.allowed[" << i << "] = FramePair{" << p.a << ", " << p.b << "};\n";
   }
   o << "  robot.scene_padding = " << lit(r.scene_padding) << ";\n"
+    << "  robot.max_edge_resolution = " << lit(r.max_edge_resolution) << ";\n"
     << "  robot.self_padding = " << lit(r.self_padding) << ";\n";
   const PmdModel& m = r.pmd;
   o << "  robot.pmd.dims = " << m.dims << ";\n"

@@ -1,6 +1,7 @@
 #include "pmd_io.hpp"
 
 #include <cmath>
+#include <cstdint>
 
 namespace handplan::io {
 
@@ -8,11 +9,19 @@ PublishedPmd read_published_pmd(JsonObject& pmd, const RobotModel& robot) {
   PublishedPmd out;
   pmd.string_or("source", "");
   const auto& coords = pmd.at("coordinates");
-  if (!coords.is_array() || coords.empty() || coords.size() > static_cast<std::size_t>(kMaxPmdDims)) {
-    pmd.fail("coordinates", "an array of 1 to " + std::to_string(kMaxPmdDims) + " coordinate names");
+  if (!coords.is_array() || coords.empty()) pmd.fail("coordinates", "a non-empty array of coordinate names");
+  if (coords.size() > static_cast<std::size_t>(kMaxPmdDims)) {
+    pmd.fail_capacity("coordinates", "at most " + std::to_string(kMaxPmdDims) + " coordinates (kMaxPmdDims), got " +
+                                         std::to_string(coords.size()));
   }
-  for (const auto& c : coords) {
-    if (!c.is_string()) pmd.fail("coordinates", "coordinate names (strings)");
+  for (std::size_t i = 0; i < coords.size(); ++i) {
+    const auto& c = coords[i];
+    const std::string key = "coordinates[" + std::to_string(i) + "]";
+    if (!c.is_string()) pmd.fail(key, "a coordinate name (a string)");
+    check_name(c.get<std::string>(), pmd.file(), pmd.path(key));
+    for (const auto& earlier : out.coordinates) {
+      if (earlier == c.get<std::string>()) pmd.fail(key, "a name no other coordinate has; " + printable(earlier) + " is taken");
+    }
     out.coordinates.push_back(c.get<std::string>());
   }
   const std::size_t h = out.coordinates.size();
@@ -23,14 +32,16 @@ PublishedPmd read_published_pmd(JsonObject& pmd, const RobotModel& robot) {
     out.kautham_flip.push_back(f.get<bool>());
   }
   out.kautham_mean = pmd.numbers("kautham_mean", h);
+  for (double b : out.kautham_mean) {
+    if (!(b >= 0.0 && b <= 1.0)) pmd.fail("kautham_mean", "normalized means, each in [0, 1]");
+  }
   const auto& published = pmd.at("published");
   if (!published.is_array() || published.empty() || published.size() > h) {
     pmd.fail("published", "an array of 1 to " + std::to_string(h) + " published PMD columns");
   }
   for (std::size_t i = 0; i < published.size(); ++i) {
     JsonObject col(published[i], pmd.file(), pmd.path("published[" + std::to_string(i) + "]"));
-    const long idx = col.integer("pca_index");
-    if (idx < 1 || idx > static_cast<long>(h)) col.fail("pca_index", "an index 1.." + std::to_string(h));
+    const std::int64_t idx = col.integer("pca_index", 1, static_cast<std::int64_t>(h));
     if (!out.pca_index.empty() && idx <= out.pca_index.back()) col.fail("pca_index", "indices in increasing order");
     out.pca_index.push_back(static_cast<int>(idx));
     const double s = col.number("eig_value");

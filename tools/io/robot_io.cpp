@@ -1,8 +1,13 @@
 #include "robot_io.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <limits>
 #include <map>
 #include <sys/stat.h>
+
+#include "handplan/hal/sah_hand.hpp"
 
 #include "handplan/geometry/collision_world.hpp"
 #include "planner_params_io.hpp"
@@ -24,10 +29,34 @@ std::string dir_of(const std::string& path) {
 Vec3 vec3(const std::vector<double>& v) { return Vec3(v[0], v[1], v[2]); }
 
 void set_name(Name& name, const std::string& value, JsonObject& obj, const std::string& key) {
-  if (value.empty() || value.size() > Name::capacity()) {
-    obj.fail(key, "a name of 1 to " + std::to_string(Name::capacity()) + " characters");
-  }
+  check_name(value, obj.file(), obj.path(key));
   name.assign(value.c_str());
+}
+
+// An array of 1 to `capacity` entries; more is a CapacityError naming it.
+void check_count(JsonObject& top, const std::string& key, const nlohmann::json& v, std::size_t capacity,
+                 const std::string& what, const std::string& capacity_name) {
+  if (!v.is_array() || v.empty()) top.fail(key, "a non-empty array of " + what);
+  if (v.size() > capacity) {
+    top.fail_capacity(key, "at most " + std::to_string(capacity) + " " + what + " (" + capacity_name + "), got " +
+                               std::to_string(v.size()));
+  }
+}
+
+// A capsule bound must hold its piece: the broad phase skips a pair whose
+// capsules are apart, so a vertex outside would hide real collisions.
+void check_bound_holds(const RobotShape& rs, const std::string& file, const std::string& where) {
+  const Vec3 d = rs.bound_p1 - rs.bound_p0;
+  for (int v = 0; v < rs.shape.vertex_count; ++v) {
+    const Vec3& p = rs.shape.vertices[static_cast<std::size_t>(v)];
+    const double len2 = d.squaredNorm();
+    const double t = len2 > 0.0 ? std::clamp((p - rs.bound_p0).dot(d) / len2, 0.0, 1.0) : 0.0;
+    const double dist = (p - (rs.bound_p0 + t * d)).norm();
+    if (dist > rs.bound_radius + 1e-9) {
+      throw LoadError(file + ": key '" + where + ".capsule': expected a capsule that holds every vertex; vertex " +
+                      std::to_string(v) + " lies " + std::to_string((dist - rs.bound_radius) * 1e3) + " mm outside");
+    }
+  }
 }
 
 // A capsule (segment + radius) that holds the shape, in the shape's parent frame.
@@ -88,37 +117,49 @@ std::unique_ptr<RobotModel> load_robot(const std::string& path, RobotInfo* info_
 
   // ---- DOF ---------------------------------------------------------------------
   const auto& dofs = top.at("dofs");
-  if (!dofs.is_array() || dofs.empty() || dofs.size() > static_cast<std::size_t>(kMaxDofs)) {
-    top.fail("dofs", "an array of 1 to " + std::to_string(kMaxDofs) + " DOF objects");
-  }
+  check_count(top, "dofs", dofs, static_cast<std::size_t>(kMaxDofs), "DOF objects", "kMaxDofs");
   robot->dof_count = static_cast<int>(dofs.size());
   for (std::size_t i = 0; i < dofs.size(); ++i) {
     JsonObject d(dofs[i], path, "dofs[" + std::to_string(i) + "]");
     DofModel& m = robot->dofs[i];
     set_name(m.name, d.string("name"), d, "name");
+    if (find_dof(*robot, m.name.c_str()) != static_cast<int>(i)) d.fail("name", "a name no other DOF has");
     const auto range = d.numbers("range", 2);
     if (!(range[0] < range[1])) d.fail("range", "[lower, upper] with lower < upper");
     m.lower = range[0] * to_rad;
     m.upper = range[1] * to_rad;
     d.reject_unknown_keys();
   }
-  robot->arm_dofs = static_cast<int>(top.integer("arm_dofs"));
-  if (robot->arm_dofs < 0 || robot->arm_dofs > kMaxArmJoints || robot->dof_count - robot->arm_dofs != kHandDofs) {
-    top.fail("arm_dofs", "the number of leading arm DOF (at most " + std::to_string(kMaxArmJoints) +
-                             "), followed by exactly " + std::to_string(kHandDofs) + " hand DOF");
+  const std::int64_t arm_dofs = top.integer("arm_dofs", 0, std::numeric_limits<std::int64_t>::max());
+  if (arm_dofs > kMaxArmJoints) {
+    top.fail_capacity("arm_dofs", "at most " + std::to_string(kMaxArmJoints) + " arm DOF (kMaxArmJoints), got " +
+                                      std::to_string(arm_dofs));
+  }
+  robot->arm_dofs = static_cast<int>(arm_dofs);
+  if (robot->dof_count - robot->arm_dofs != kHandDofs) {
+    top.fail("arm_dofs", "the number of leading arm DOF, followed by exactly " + std::to_string(kHandDofs) +
+                             " hand DOF (" + std::to_string(robot->dof_count) + " DOF in 'dofs')");
+  }
+  // Every tool reads the last 13 DOF as the SAH's, in docs/FORMATS.md's order.
+  for (int i = 0; i < kHandDofs; ++i) {
+    const char* expected = hal::hand_dof_name(i);
+    if (std::string(robot->dofs[static_cast<std::size_t>(robot->arm_dofs + i)].name.c_str()) != expected) {
+      top.fail("dofs[" + std::to_string(robot->arm_dofs + i) + "].name",
+               std::string("\"") + expected + "\" (hand DOF " + std::to_string(i) + " in the SAH's order), got " +
+                   printable(robot->dofs[static_cast<std::size_t>(robot->arm_dofs + i)].name.c_str()));
+    }
   }
 
   // ---- frames --------------------------------------------------------------------
   const auto& frames = top.at("frames");
-  if (!frames.is_array() || frames.empty() || frames.size() > static_cast<std::size_t>(kMaxFrames)) {
-    top.fail("frames", "an array of 1 to " + std::to_string(kMaxFrames) + " frame objects");
-  }
+  check_count(top, "frames", frames, static_cast<std::size_t>(kMaxFrames), "frame objects", "kMaxFrames");
   robot->frame_count = static_cast<int>(frames.size());
   for (std::size_t i = 0; i < frames.size(); ++i) {
     const std::string where = "frames[" + std::to_string(i) + "]";
     JsonObject f(frames[i], path, where);
     FrameModel& m = robot->frames[i];
     set_name(m.name, f.string("name"), f, "name");
+    if (find_frame(*robot, m.name.c_str()) != static_cast<int>(i)) f.fail("name", "a name no other frame has");
     info.kautham_frame_names.push_back(f.string_or("kautham", ""));
     if (const auto* parent = f.find("parent"); parent != nullptr && !parent->is_null()) {
       if (!parent->is_string()) f.fail("parent", "the name of an earlier frame");
@@ -152,6 +193,7 @@ std::unique_ptr<RobotModel> load_robot(const std::string& path, RobotInfo* info_
     m.sign = f.number_or("sign", 1.0);
     if (m.sign != 1.0 && m.sign != -1.0) f.fail("sign", "1 or -1");
     m.ratio = f.number_or("ratio", 1.0);
+    if (m.ratio == 0.0) f.fail("ratio", "a non-zero ratio (a frame with ratio 0 is a fixed frame: leave out 'dof')");
     f.reject_unknown_keys();
   }
   // Every DOF drives at least one frame.
@@ -172,7 +214,12 @@ std::unique_ptr<RobotModel> load_robot(const std::string& path, RobotInfo* info_
   // ---- shapes ----------------------------------------------------------------------
   auto add_shape = [&](RobotShape&& s, JsonObject& where, const std::string& key) {
     if (robot->shape_count == kMaxRobotShapes) {
-      where.fail(key, "at most " + std::to_string(kMaxRobotShapes) + " robot shapes in all (kMaxRobotShapes)");
+      where.fail_capacity(key, "at most " + std::to_string(kMaxRobotShapes) + " robot shapes in all (kMaxRobotShapes)");
+    }
+    for (int k = 0; k < robot->shape_count; ++k) {
+      if (std::string(robot->shapes[static_cast<std::size_t>(k)].name.c_str()) == s.name.c_str()) {
+        where.fail(key, std::string("shape names no other shape has; ") + printable(s.name.c_str()) + " is taken");
+      }
     }
     robot->shapes[static_cast<std::size_t>(robot->shape_count++)] = s;
   };
@@ -187,21 +234,28 @@ std::unique_ptr<RobotModel> load_robot(const std::string& path, RobotInfo* info_
       if (rs.frame < 0) s.fail("frame", "the name of a frame; '" + frame + "' is not one");
       const std::string type = s.string("type");
       Shape& sh = rs.shape;
+      auto size = [&](const std::string& key) {
+        const double v = s.number(key);
+        if (!(v >= 0.0)) s.fail(key, "a non-negative size in metres");
+        return v;
+      };
       if (type == "capsule" || type == "cylinder") {
         sh.type = type == "capsule" ? ShapeType::Capsule : ShapeType::Cylinder;
-        sh.radius = s.number("radius");
-        sh.half_length = 0.5 * s.number("length");
+        sh.radius = size("radius");
+        sh.half_length = 0.5 * size("length");
       } else if (type == "sphere") {
         sh.type = ShapeType::Sphere;
-        sh.radius = s.number("radius");
+        sh.radius = size("radius");
       } else if (type == "box") {
         sh.type = ShapeType::Box;
-        sh.half_extents = 0.5 * vec3(s.numbers("size", 3));
+        const auto extents = s.numbers("size", 3);
+        for (double v : extents) {
+          if (!(v >= 0.0)) s.fail("size", "three non-negative full extents in metres");
+        }
+        sh.half_extents = 0.5 * vec3(extents);
       } else {
-        s.fail("type", "\"capsule\", \"cylinder\", \"sphere\" or \"box\" (hand hulls come from hand_geometry)");
-      }
-      if (sh.radius < 0.0 || sh.half_length < 0.0 || sh.half_extents.minCoeff() < 0.0) {
-        s.fail("type", "non-negative sizes");
+        s.fail("type", "\"capsule\", \"cylinder\", \"sphere\" or \"box\" (hand hulls come from hand_geometry), got " +
+                           printable(type));
       }
       const Vec3 xyz = s.has("xyz") ? vec3(s.numbers("xyz", 3)) : Vec3::Zero();
       const auto r = s.has("rpy") ? s.numbers("rpy", 3) : std::vector<double>{0, 0, 0};
@@ -219,8 +273,13 @@ std::unique_ptr<RobotModel> load_robot(const std::string& path, RobotInfo* info_
     const nlohmann::json geo = read_json_file(info.geometry_path);
     JsonObject gtop(geo, info.geometry_path, "");
     if (gtop.string("format") != "handplan-geometry/1") gtop.fail("format", "\"handplan-geometry/1\"");
+    // The fit's own record (docs/GEOMETRY_FIT.md): read as what it is, not used.
+    for (const char* key : {"generated_by", "source", "note"}) gtop.string_or(key, "");
+    gtop.number_or("tolerance_mm", 0.0);
+    if (const auto* l = gtop.find("links"); l != nullptr && !l->is_object()) gtop.fail("links", "an object");
     const auto& meshes = gtop.at("meshes");
     if (!meshes.is_object()) gtop.fail("meshes", "an object: mesh name -> list of convex pieces");
+    gtop.reject_unknown_keys();
     JsonObject links = hg.object("links");
     for (auto it = links.json().begin(); it != links.json().end(); ++it) {
       const std::string link = it.key();
@@ -236,29 +295,33 @@ std::unique_ptr<RobotModel> load_robot(const std::string& path, RobotInfo* info_
       }
       for (std::size_t k = 0; k < pieces.size(); ++k) {
         const std::string where = "meshes." + mesh + "[" + std::to_string(k) + "]";
-        const auto& piece = pieces[k];
-        if (!piece.is_object() || !piece.contains("vertices") || !piece.contains("capsule")) {
-          throw LoadError(info.geometry_path + ": key '" + where + "': expected {\"vertices\": [...], \"capsule\": {...}}");
-        }
+        JsonObject piece(pieces[k], info.geometry_path, where);
         RobotShape rs;
         const std::string name = pieces.size() == 1 ? link : link + "#" + std::to_string(k);
         set_name(rs.name, name, links, link);
         rs.frame = frame;
         rs.shape.type = ShapeType::Convex;
         const auto& verts = piece.at("vertices");
-        if (!verts.is_array() || verts.size() < 4 || verts.size() > static_cast<std::size_t>(kMaxHullVertices)) {
-          throw LoadError(info.geometry_path + ": key '" + where + ".vertices': expected 4 to " +
-                          std::to_string(kMaxHullVertices) + " vertices (kMaxHullVertices)");
+        if (!verts.is_array() || verts.size() < 4) piece.fail("vertices", "an array of at least 4 [x, y, z] vertices");
+        if (verts.size() > static_cast<std::size_t>(kMaxHullVertices)) {
+          piece.fail_capacity("vertices", "at most " + std::to_string(kMaxHullVertices) +
+                                              " vertices (kMaxHullVertices), got " + std::to_string(verts.size()));
         }
         rs.shape.vertex_count = static_cast<int>(verts.size());
         for (std::size_t v = 0; v < verts.size(); ++v) {
           rs.shape.vertices[v] = vec3(as_numbers(verts[v], info.geometry_path, where + ".vertices[" + std::to_string(v) + "]", 3));
         }
         finalize_shape(rs.shape);
-        JsonObject cap(piece.at("capsule"), info.geometry_path, where + ".capsule");
+        JsonObject cap = piece.object("capsule");
         rs.bound_p0 = vec3(cap.numbers("p0", 3));
         rs.bound_p1 = vec3(cap.numbers("p1", 3));
         rs.bound_radius = cap.number("radius");
+        if (!(rs.bound_radius >= 0.0)) cap.fail("radius", "a non-negative radius in metres");
+        cap.reject_unknown_keys();
+        check_bound_holds(rs, info.geometry_path, where);
+        piece.integer_or("input_vertices", 0, std::numeric_limits<std::int64_t>::max(), 0);
+        piece.number_or("max_outside_mm", 0.0);
+        piece.reject_unknown_keys();
         add_shape(std::move(rs), hg, "links");
       }
     }
@@ -269,7 +332,7 @@ std::unique_ptr<RobotModel> load_robot(const std::string& path, RobotInfo* info_
   auto allow = [&](int a, int b, JsonObject& where, const std::string& key) {
     if (frames_allowed(*robot, a, b)) return;
     if (robot->allowed_count == kMaxAllowedPairs) {
-      where.fail(key, "at most " + std::to_string(kMaxAllowedPairs) + " allowed pairs (kMaxAllowedPairs)");
+      where.fail_capacity(key, "at most " + std::to_string(kMaxAllowedPairs) + " allowed pairs (kMaxAllowedPairs)");
     }
     robot->allowed[static_cast<std::size_t>(robot->allowed_count++)] = FramePair{a, b};
   };
@@ -313,18 +376,21 @@ std::unique_ptr<RobotModel> load_robot(const std::string& path, RobotInfo* info_
     rs.hand = hand_root >= 0 && frame_in_subtree(*robot, rs.frame, hand_root);
   }
 
+  // ---- the PMD model -------------------------------------------------------------------
+  JsonObject pmd = top.object("pmd");
+  load_pmd(pmd, *robot);
+
   // ---- planner defaults (optional): a robot with wide joint ranges wants finer
   // steps in normalized units; a scenario's planner block overrides them --------------
   top.string_or("planner_rationale", "");
   if (top.has("planner")) {
     JsonObject planner = top.object("planner");
-    read_planner_block(planner, info.planner, nullptr);
+    read_planner_block(planner, info.planner, nullptr, PlannerBlockLimits{robot->pmd.dims, 0.0, robot->name.c_str()});
     info.has_planner_defaults = true;
   }
-
-  // ---- the PMD model -------------------------------------------------------------------
-  JsonObject pmd = top.object("pmd");
-  load_pmd(pmd, *robot);
+  // The paddings are sized for the robot's default edge resolution: the
+  // planners refuse a coarser one (docs/PLANNER.md).
+  robot->max_edge_resolution = info.planner.edge_resolution;
   top.reject_unknown_keys();
 
   if (info_out != nullptr) *info_out = std::move(info);

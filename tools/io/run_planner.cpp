@@ -1,7 +1,9 @@
 #include "run_planner.hpp"
 
 #include <chrono>
+#include <cmath>
 #include <memory>
+#include <sstream>
 
 #include "contact_text.hpp"
 #include "handplan/planner/pmd_planner.hpp"
@@ -12,14 +14,17 @@ namespace handplan::io {
 namespace {
 
 template <class Planner>
-PlanRun& run_one(const ScenarioFile& s, const PlannerParams& params) {
+PlanRun& run_one(const ScenarioFile& s, const std::string& name, const PlannerParams& params) {
   static std::unique_ptr<Planner> planner;
   static PlanRun run;
   if (!planner) planner = std::make_unique<Planner>();
   run = PlanRun{};
+  run.planner = name;
+  run.params = params;
   const Status init = planner->init(s.robot.get(), s.scene.get());
   run.world = &planner->checker().world();
   if (init != Status::Ok) {
+    run.init_failed = true;
     run.result.status = init;
     return run;
   }
@@ -39,15 +44,59 @@ PlanRun& run_one(const ScenarioFile& s, const PlannerParams& params) {
   return run;
 }
 
+// Which compiled capacity a query ran out of, and the key that sizes it.
+std::string capacity_cause(const ScenarioFile& s, const PlanRun& run) {
+  const PlanResult& r = run.result;
+  const PlannerParams& p = run.params;
+  const RobotModel& robot = *s.robot;
+  if (run.init_failed) {
+    return "the collision world's self pairs (more than kMaxSelfPairs = " + std::to_string(kMaxSelfPairs) +
+           " per kind)";
+  }
+  if (r.dims_tried == 0) {
+    if (run.planner == "pmd") {
+      // FIND PATH step 1 (pmd_planner.hpp): k_max = floor(L / delta) + 2 arm layers.
+      double l2 = 0.0;
+      for (int i = 0; i < robot.arm_dofs; ++i) {
+        const DofModel& d = robot.dofs[static_cast<std::size_t>(i)];
+        const double dx = normalize(d, s.goal.q[i]) - normalize(d, s.start.q[i]);
+        l2 += dx * dx;
+      }
+      const double k = std::floor(std::sqrt(l2) / p.delta) + 2.0;
+      if (k > kMaxLayers) {
+        std::ostringstream m;
+        m << "planner.delta = " << p.delta << " puts k_max = " << k << " arm layers on the line, more than kMaxLayers = "
+          << kMaxLayers;
+        return m.str();
+      }
+    }
+  }
+  if (run.planner == "pmd") {
+    const int j = r.dims_tried;
+    if (static_cast<long>(p.n_per_dim) * j > kMaxHandSet) {
+      return "planner.n_per_dim * j = " + std::to_string(p.n_per_dim) + " * " + std::to_string(j) +
+             " hand configurations, more than kMaxHandSet = " + std::to_string(kMaxHandSet);
+    }
+  }
+  const int cap = p.max_nodes > 0 ? p.max_nodes : kRoadmapNodes;
+  if (r.nodes >= cap) {
+    return "the roadmap's " + std::to_string(r.nodes) + " nodes (" +
+           (p.max_nodes > 0 ? "planner.max_nodes = " + std::to_string(p.max_nodes)
+                            : "kRoadmapNodes = " + std::to_string(kRoadmapNodes)) + ")";
+  }
+  if (r.edges >= kRoadmapEdges) return "the roadmap's edges (kRoadmapEdges = " + std::to_string(kRoadmapEdges) + ")";
+  return "a path longer than kPathCapacity = " + std::to_string(kPathCapacity) + " waypoints, or another buffer";
+}
+
 }  // namespace
 
 bool known_planner(const std::string& name) { return name == "pmd" || name == "prm" || name == "rrtc"; }
 const char* planner_names() { return "pmd, prm, rrtc"; }
 
 PlanRun& run_planner(const ScenarioFile& s, const std::string& planner, const PlannerParams& params) {
-  if (planner == "prm") return run_one<PrmPlanner<>>(s, params);
-  if (planner == "rrtc") return run_one<RrtConnectPlanner<>>(s, params);
-  return run_one<PmdPlanner<>>(s, params);
+  if (planner == "prm") return run_one<PrmPlanner<>>(s, planner, params);
+  if (planner == "rrtc") return run_one<RrtConnectPlanner<>>(s, planner, params);
+  return run_one<PmdPlanner<>>(s, "pmd", params);
 }
 
 std::string explain_status(const ScenarioFile& s, const PlanRun& run) {
@@ -66,6 +115,10 @@ std::string explain_status(const ScenarioFile& s, const PlanRun& run) {
     Contact c;
     world->config_free(st == Status::StartInCollision ? s.start.q : s.goal.q, &c);
     msg += ": " + contact_text(*world, c);
+  } else if (st == Status::CapacityExhausted) {
+    msg += ": " + capacity_cause(s, run);
+  } else if (st == Status::InvalidArgument) {
+    msg += ": a planner parameter outside what this planner accepts (docs/FORMATS.md, the planner block)";
   } else if (st == Status::ArmPathBlocked && run.world != nullptr) {
     msg += ": at arm layer " + std::to_string(run.result.blocked_layer) + ", " +
            contact_text(*run.world, run.result.blocked_contact);

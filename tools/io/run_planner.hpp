@@ -18,6 +18,9 @@ struct PlanRun {
   double time_us = 0.0;          // wall time of plan(), smoothing included
   const CollisionWorld* world = nullptr;
   int bad_dof = -1;              // for OutOfRange / NotInPmdMap / InvalidArgument
+  bool init_failed = false;      // the planner refused the robot or scene (result.status says why)
+  std::string planner;           // what ran, with which parameters (for explain_status)
+  PlannerParams params;
 };
 
 // Plans `s` with `planner` and `params`; the result lives in a static buffer

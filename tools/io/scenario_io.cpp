@@ -18,9 +18,7 @@ Vec3 vec3(const std::vector<double>& v) { return Vec3(v[0], v[1], v[2]); }
 void read_obstacle(JsonObject& o, std::size_t index, double to_rad, Obstacle& out) {
   const std::string fallback = "obstacle[" + std::to_string(index) + "]";
   const std::string name = o.string_or("name", fallback);
-  if (name.empty() || name.size() > Name::capacity()) {
-    o.fail("name", "a name of 1 to " + std::to_string(Name::capacity()) + " characters");
-  }
+  check_name(name, o.file(), o.path("name"));
   out.name.assign(name.c_str());
   const std::string type = o.string("type");
   Shape& s = out.shape;
@@ -48,15 +46,17 @@ void read_obstacle(JsonObject& o, std::size_t index, double to_rad, Obstacle& ou
   } else if (type == "convex") {
     s.type = ShapeType::Convex;
     const auto& verts = o.at("vertices");
-    if (!verts.is_array() || verts.size() < 4 || verts.size() > static_cast<std::size_t>(kMaxHullVertices)) {
-      o.fail("vertices", "4 to " + std::to_string(kMaxHullVertices) + " [x, y, z] vertices");
+    if (!verts.is_array() || verts.size() < 4) o.fail("vertices", "an array of at least 4 [x, y, z] vertices");
+    if (verts.size() > static_cast<std::size_t>(kMaxHullVertices)) {
+      o.fail_capacity("vertices", "at most " + std::to_string(kMaxHullVertices) + " vertices (kMaxHullVertices), got " +
+                                      std::to_string(verts.size()));
     }
     s.vertex_count = static_cast<int>(verts.size());
     for (std::size_t v = 0; v < verts.size(); ++v) {
       s.vertices[v] = vec3(as_numbers(verts[v], o.file(), o.path("vertices[" + std::to_string(v) + "]"), 3));
     }
   } else {
-    o.fail("type", "one of \"box\", \"cylinder\", \"capsule\", \"sphere\", \"convex\"; got \"" + type + "\"");
+    o.fail("type", "one of \"box\", \"cylinder\", \"capsule\", \"sphere\", \"convex\"; got " + printable(type));
   }
   const Vec3 xyz = vec3(o.numbers("xyz", 3));
   Mat3 R = Mat3::Identity();
@@ -82,7 +82,10 @@ GivenConfig read_config(JsonObject& c, const RobotModel& robot, double to_rad) {
 
 // The scenario's block on top of the robot file's defaults (s.params starts
 // as those, see load_scenario).
-void read_planner(JsonObject& p, ScenarioFile& s) { read_planner_block(p, s.params, &s.seed_given); }
+void read_planner(JsonObject& p, ScenarioFile& s) {
+  const PlannerBlockLimits limits{s.robot->pmd.dims, s.robot->max_edge_resolution, s.robot->name.c_str()};
+  read_planner_block(p, s.params, &s.seed_given, limits);
+}
 
 }  // namespace
 
@@ -94,8 +97,11 @@ ScenarioFile load_scenario(const std::string& path) {
   const nlohmann::json doc = read_json_file(path);
   JsonObject top(doc, path, "");
   const std::string format = top.string("format");
-  if (format != "handplan-scenario/1") top.fail("format", "\"handplan-scenario/1\", got \"" + format + "\"");
+  if (format != "handplan-scenario/1") top.fail("format", "\"handplan-scenario/1\", got " + printable(format));
   s.name = top.string("name");
+  for (unsigned char c : s.name) {
+    if (c < 0x20 || c == 0x7f) top.fail("name", "a name without control characters, got " + printable(s.name));
+  }
   s.robot_ref = top.string("robot");
   s.angle_unit = top.string("angles");
   if (s.angle_unit != "deg" && s.angle_unit != "rad") top.fail("angles", "\"deg\" or \"rad\"");
@@ -106,10 +112,12 @@ ScenarioFile load_scenario(const std::string& path) {
   if (robot_path.empty()) {
     std::string dirs;
     for (const auto& d : robot_search_dirs()) dirs += " " + d;
-    top.fail("robot", "a robot name found in" + dirs + ", or a path to a robot file; '" + s.robot_ref + "' is neither");
+    top.fail("robot", "a robot name found in" + dirs + ", or a path to a robot file; " + printable(s.robot_ref) + " is neither");
   }
   try {
     s.robot = load_robot(robot_path, &s.robot_info);
+  } catch (const CapacityError& e) {
+    throw CapacityError(path + ": key 'robot': the robot file failed to load: " + e.what());
   } catch (const LoadError& e) {
     throw LoadError(path + ": key 'robot': the robot file failed to load: " + e.what());
   }
@@ -118,11 +126,19 @@ ScenarioFile load_scenario(const std::string& path) {
   const auto& obstacles = top.at("obstacles");
   if (!obstacles.is_array()) top.fail("obstacles", "an array of obstacle objects");
   if (obstacles.size() > static_cast<std::size_t>(kMaxObstacles)) {
-    top.fail("obstacles", "at most " + std::to_string(kMaxObstacles) + " obstacles (kMaxObstacles)");
+    top.fail_capacity("obstacles", "at most " + std::to_string(kMaxObstacles) + " obstacles (kMaxObstacles), got " +
+                                       std::to_string(obstacles.size()));
   }
   for (std::size_t i = 0; i < obstacles.size(); ++i) {
     JsonObject o(obstacles[i], path, "obstacles[" + std::to_string(i) + "]");
     read_obstacle(o, i, to_rad, s.scene->obstacles[i]);
+    // Contacts name obstacles: two of one name could not be told apart.
+    for (std::size_t k = 0; k < i; ++k) {
+      if (std::string(s.scene->obstacles[k].name.c_str()) == s.scene->obstacles[i].name.c_str()) {
+        o.fail("name", "a name no other obstacle has; " + printable(s.scene->obstacles[i].name.c_str()) +
+                           " is the name of obstacles[" + std::to_string(k) + "]");
+      }
+    }
     s.scene->count = static_cast<int>(i + 1);
   }
 

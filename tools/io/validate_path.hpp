@@ -8,6 +8,7 @@
 // padding, so the real shapes stay clear. See docs/PLANNER.md.
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -26,13 +27,26 @@ inline constexpr double kValidateResolution = 0.002;
 // does not change it: a coarse planner must not make its check coarser.
 double default_validate_resolution(const RobotInfo& robot);
 
+// The most samples one validation takes (about a minute of checks): a finer
+// resolution is refused rather than run for hours or counted past a long.
+inline constexpr std::int64_t kMaxValidateSamples = 10'000'000;
+
 struct PathCheck {
   bool valid = true;
+  bool refused = false;      // not checked: the resolution needs more than kMaxValidateSamples (reason says how many)
   int bad_segment = -1;      // first segment (i -> i+1) with a bad sample
   double bad_t = 0.0;        // where on it (0..1)
+  int bad_dof = -1;          // for "out of range": the DOF, and its value (rad)
+  double bad_value = 0.0;
   std::string reason;        // "out of range: ...", "collision: a vs b (scene)"
-  long samples = 0;
+  std::int64_t samples = 0;
 };
+
+// The samples validate_path takes on `path` at `resolution` (every segment
+// cut so that no DOF moves more than `resolution` of its range per sample),
+// or -1 when that is more than kMaxValidateSamples, or the resolution is not
+// a positive finite number, or a waypoint is not finite.
+std::int64_t validate_sample_count(const RobotModel& robot, const std::vector<DofVector>& path, double resolution);
 
 PathCheck validate_path(const RobotModel& robot, const Scene& scene, const std::vector<DofVector>& path,
                         double resolution = kValidateResolution);

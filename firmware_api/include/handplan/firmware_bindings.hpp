@@ -6,10 +6,16 @@
 #include "handplan/geometry/collision_world.hpp"
 #include "handplan/geometry/robot_model.hpp"
 #include "handplan/hal/robot_hal.hpp"
+#include "handplan/planner/params.hpp"
 #include "handplan/handplan_firmware.h"
 
 struct handplan_robot {
   handplan::RobotModel model;
+  // The parameters a query starts from (a robot file's planner defaults and,
+  // for a host rig, its scenario's planner block); a request's seed,
+  // max_checks, max_dimension and edge_mode replace theirs. The defaults:
+  // the paper's.
+  handplan::PlannerParams planner;
 };
 
 struct handplan_hal {

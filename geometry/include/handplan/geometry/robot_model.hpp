@@ -98,6 +98,11 @@ struct RobotModel {
   std::array<FramePair, kMaxAllowedPairs> allowed{};
   double scene_padding = 0.0;             // m, added to robot shapes against the scene only
   double self_padding = 0.0;              // m, clearance kept between robot shapes (self pairs)
+  // The coarsest planner edge_resolution (normalized units) the paddings are
+  // sized for: the planners refuse a coarser one (docs/PLANNER.md, "The edge
+  // resolution's bound"). The loaders set it to the robot's default edge
+  // resolution; 0: no bound (robots built in code by tests).
+  double max_edge_resolution = 0.0;
   PmdModel pmd;
 };
 

@@ -73,11 +73,11 @@ inline Status poll_stop(const ConfigChecker& checker, const PlanRequest& request
   return Status::Ok;
 }
 
-// The parameters both baselines use, against a node capacity; InvalidArgument
-// or Ok.
-inline Status check_full_space_params(const PlannerParams& p, int capacity) noexcept {
+// The parameters both baselines use, against a node capacity and the robot;
+// InvalidArgument or Ok.
+inline Status check_full_space_params(const PlannerParams& p, int capacity, const RobotModel& robot) noexcept {
   const bool ok = p.max_nodes >= 0 && p.max_nodes <= capacity && p.max_trials > 0 && p.max_checks >= 0 &&
-                  p.edge_resolution > 0.0 && std::isfinite(p.edge_resolution) && p.smoothing_attempts >= 0;
+                  edge_resolution_allowed(p.edge_resolution, robot) && p.smoothing_attempts >= 0;
   return ok ? Status::Ok : Status::InvalidArgument;
 }
 

@@ -122,7 +122,8 @@ class PmdPlanner {
   int k_max_ = 0;
   int j_ = 0;                 // current dimension
   int set_size_ = 0;
-  int set_side_ = 0, set_found_ = 0, set_tries_ = 0;   // BuildSet
+  int set_side_ = 0, set_found_ = 0;                   // BuildSet
+  std::int64_t set_tries_ = 0;                         // up to T * N/2: beyond an int
   int layer_k_ = 0, layer_s_ = 0, layer_trial_ = -1;    // Layers: trial -1 = the S sample itself
   int layer_nodes_ = 0;
   int layer_failed_run_ = 0;  // resampling trials failed in a row at this layer
@@ -186,8 +187,9 @@ Status PmdPlanner<MaxNodes, MaxEdges>::begin(const PlanRequest& request, PlanRes
   phase_ = Phase::Idle;
   req_ = request;
   const PlannerParams& p = req_.params;
-  if (!(p.delta > 0.0) || p.n_per_dim <= 0 || p.n_per_dim % 2 != 0 || p.max_trials <= 0 || p.rho < 0.0 ||
-      p.layer_trial_budget < 0 || p.layer_trial_budget_dims < 0 || p.k_neighbors <= 0 || p.k_neighbors >= kNearestCapacity || !(p.edge_resolution > 0.0)) {
+  if (!(p.delta > 0.0) || p.n_per_dim <= 0 || p.n_per_dim % 2 != 0 || p.max_trials <= 0 || p.rho < 0.0 || p.smoothing_attempts < 0 ||
+      p.layer_trial_budget < 0 || p.layer_trial_budget_dims < 0 || p.k_neighbors <= 0 || p.k_neighbors >= kNearestCapacity ||
+      !edge_resolution_allowed(p.edge_resolution, checker_.space().robot())) {
     return result.status = Status::InvalidArgument;
   }
   checker_.reset_counters();
@@ -256,8 +258,9 @@ Status PmdPlanner<MaxNodes, MaxEdges>::step(PlanResult& result, std::int64_t che
   // check (~0.1 ms on scenario 2's roadmap), only opens a step.
   std::int64_t spent = 0;
   while (phase_ != Phase::Done) {
-    // A found path is always smoothed and returned: cancellation and the total
-    // budget apply until then (smoothing is bounded by smoothing_attempts).
+    // A found path is always returned: cancellation and the total budget apply
+    // until then; the smoothing stops itself when the budget is spent
+    // (ShortcutOptions::max_checks) or after smoothing_attempts.
     if (phase_ != Phase::Smooth && cancelled()) return finish(result, Status::Cancelled);
     if (phase_ != Phase::Smooth && over_total_budget()) return finish(result, Status::BudgetExhausted);
     if (check_budget > 0 && (spent >= check_budget || (spent > 0 && phase_ == Phase::Search &&
@@ -291,7 +294,7 @@ Status PmdPlanner<MaxNodes, MaxEdges>::build_set_unit(PlanResult& result) noexce
   DimensionReport& rep = result.per_dim[static_cast<std::size_t>(j_ - 1)];
   const int half = p.n_per_dim * j_ / 2;
   if (2 * half > kMaxHandSet) return Status::CapacityExhausted;
-  if (set_found_ >= half || set_tries_ >= p.max_trials * half) {
+  if (set_found_ >= half || set_tries_ >= static_cast<std::int64_t>(p.max_trials) * half) {
     if (++set_side_ == 2) {
       rep.set_size = set_size_;
       layer_k_ = 0;
@@ -528,6 +531,7 @@ Status PmdPlanner<MaxNodes, MaxEdges>::search_found(PlanResult& result) noexcept
   smooth_local_ = LocalPlanner<CheckerValidity>(CheckerValidity{&checker_}, p.edge_resolution);
   ShortcutOptions options;
   options.max_attempts = p.smoothing && result.path.size() > 2 ? p.smoothing_attempts : 0;
+  options.max_checks = smoothing_check_budget(checker_, p, &options.max_attempts);
   smoothing_.begin(result.path, smooth_local_, rng_, options);
   phase_ = Phase::Smooth;
   return Status::Ok;

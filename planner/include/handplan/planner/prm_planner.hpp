@@ -176,7 +176,7 @@ template <int MaxNodes, int MaxEdges>
 Status PrmPlanner<MaxNodes, MaxEdges>::plan(const PlanRequest& request, PlanResult& result) noexcept {
   result.reset();
   const PlannerParams& p = request.params;
-  if (check_full_space_params(p, MaxNodes) != Status::Ok || p.k_neighbors <= 0 ||
+  if (check_full_space_params(p, MaxNodes, checker_.space().robot()) != Status::Ok || p.k_neighbors <= 0 ||
       p.k_neighbors > kNearestCapacity || !(p.prm_radius >= 0.0) || p.prm_batch <= 0) {
     return result.status = Status::InvalidArgument;
   }

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <atomic>
+#include <limits>
 
 #include "handplan/planner/local_planner.hpp"
 #include "handplan/planner/params.hpp"
@@ -27,6 +28,13 @@ struct PlanRequest {
 Status prepare_query(ConfigChecker& checker, const PlanRequest& request, DofVector& x_start, DofVector& x_goal,
                      int* bad_dof, Contact* contact) noexcept;
 
+// An edge_resolution every planner accepts for this robot: positive, finite
+// and no coarser than the robot's max_edge_resolution (when it has one).
+inline bool edge_resolution_allowed(double resolution, const RobotModel& robot) noexcept {
+  return resolution > 0.0 && resolution <= std::numeric_limits<double>::max() &&
+         (robot.max_edge_resolution <= 0.0 || resolution <= robot.max_edge_resolution);
+}
+
 // Validity functor for the local planner: one counted check per state.
 struct CheckerValidity {
   ConfigChecker* checker;
@@ -37,7 +45,14 @@ struct CheckerValidity {
 // the arm joints and the 13 hand DOF).
 void measure_path(const ConfigChecker& checker, PlanResult& result) noexcept;
 
+// What is left of params.max_checks for smoothing (0: no limit); sets
+// *max_attempts to 0 when nothing is left.
+std::int64_t smoothing_check_budget(const ConfigChecker& checker, const PlannerParams& params,
+                                    int* max_attempts) noexcept;
+
 // Shortcut-smooths `path` (planning coordinates) and fills result.path_length.
+// The smoothing's checks count against params.max_checks: once the budget is
+// spent it stops and keeps the path as it stands.
 void finish_path(ConfigChecker& checker, const PlannerParams& params, Rng& rng, PlanResult& result) noexcept;
 
 }  // namespace handplan

@@ -130,7 +130,7 @@ template <int MaxNodes>
 Status RrtConnectPlanner<MaxNodes>::plan(const PlanRequest& request, PlanResult& result) noexcept {
   result.reset();
   const PlannerParams& p = request.params;
-  if (check_full_space_params(p, MaxNodes) != Status::Ok || !(p.rrt_step > 0.0) || !std::isfinite(p.rrt_step)) {
+  if (check_full_space_params(p, MaxNodes, checker_.space().robot()) != Status::Ok || !(p.rrt_step > 0.0) || !std::isfinite(p.rrt_step)) {
     return result.status = Status::InvalidArgument;
   }
   const int limit = full_space_node_limit(p, MaxNodes);

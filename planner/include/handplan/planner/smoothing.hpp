@@ -27,6 +27,10 @@ inline constexpr double kShortcutSnap = 1e-9;  // normalized units
 struct ShortcutOptions {
   int max_attempts = 100;         // random draws; each costs at most a few segment checks
   double min_improvement = 1e-9;  // normalized units a shortcut must save
+  // The run stops once it has spent this many validity checks, keeping the
+  // path as it stands (an attempt under way is dropped); 0: no limit. The
+  // planners pass what is left of the query's max_checks.
+  std::int64_t max_checks = 0;
 };
 
 struct ShortcutResult {
@@ -56,7 +60,7 @@ class ShortcutRun {
     options_ = options;
     result_ = ShortcutResult{};
     stage_ = Stage::Draw;
-    if (path.size() == 0 || options.max_attempts < 0 || !(options.min_improvement >= 0.0)) {
+    if (path.size() == 0 || options.max_attempts < 0 || options.max_checks < 0 || !(options.min_improvement >= 0.0)) {
       result_.status = Status::InvalidArgument;
       stage_ = Stage::Done;
       return;
@@ -70,9 +74,15 @@ class ShortcutRun {
   // any is due). InProgress, or the run's final status (result() filled).
   Status advance(std::int64_t max_checks) noexcept {
     const std::int64_t stop_at = max_checks > 0 ? planner_->checks() + max_checks : -1;
+    const std::int64_t budget_end = options_.max_checks > 0 ? checks_before_ + options_.max_checks : -1;
     while (stage_ != Stage::Done) {
+      if (budget_end >= 0 && planner_->checks() >= budget_end) {
+        finish();  // the query's budget is spent: the path as it stands
+        break;
+      }
       if (stop_at >= 0 && planner_->checks() >= stop_at) return Status::InProgress;
-      const std::int64_t left = stop_at >= 0 ? stop_at - planner_->checks() : 0;
+      std::int64_t left = stop_at >= 0 ? stop_at - planner_->checks() : 0;
+      if (budget_end >= 0 && (left == 0 || budget_end - planner_->checks() < left)) left = budget_end - planner_->checks();
       switch (stage_) {
         case Stage::Draw: draw(); break;
         case Stage::Check: check(left); break;
