@@ -20,6 +20,16 @@ option(HANDPLAN_BUILD_TOOLS "Build the host tools (CLI, fitting tools, benchmark
 option(HANDPLAN_BUILD_BENCHMARKS "Build Google Benchmark micro-benchmarks" ${_hp_host_default})
 option(HANDPLAN_WERROR "Treat warnings in project code as errors" OFF)
 option(HANDPLAN_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+# The libFuzzer targets (tests/fuzz/, docs/FUZZING.md) need clang; the same
+# build serves the sanitizer suites: it implies HANDPLAN_SANITIZE and adds
+# libFuzzer's coverage instrumentation to every target.
+option(HANDPLAN_FUZZ "Build the libFuzzer targets (clang, ASan + UBSan)" OFF)
+if(HANDPLAN_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "HANDPLAN_FUZZ needs clang (-DCMAKE_CXX_COMPILER=clang++ -DCMAKE_C_COMPILER=clang)")
+  endif()
+  set(HANDPLAN_SANITIZE ON CACHE BOOL "" FORCE)
+endif()
 # The developer's programs (tools/fit, tools/dev, the scene makers in
 # tools/scenes) are run by hand on the host and by no test: cross and
 # sanitizer builds leave them out (a third of the build's CPU time).

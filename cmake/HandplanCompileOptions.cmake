@@ -11,6 +11,9 @@ if(HANDPLAN_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
   add_compile_definitions(HANDPLAN_SANITIZE=1)
 endif()
+if(HANDPLAN_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 
 # Strict warnings for the project's own code only; Eigen and libccd come in as
 # system includes (imported targets already mark them SYSTEM).

@@ -47,6 +47,10 @@ if(HANDPLAN_BUILD_TOOLS)
   string(STRIP "${_hp_emulator} $<TARGET_FILE:handplan>" _hp_cli)
   target_compile_definitions(handplan_tests_tools PRIVATE HANDPLAN_CLI="${_hp_cli}")
   add_dependencies(handplan_tests_tools handplan)
+  # handplan-controller's arguments and outcomes (test_hostile_input.cpp).
+  string(STRIP "${_hp_emulator} $<TARGET_FILE:handplan-controller>" _hp_controller)
+  target_compile_definitions(handplan_tests_tools PRIVATE HANDPLAN_CONTROLLER="${_hp_controller}")
+  add_dependencies(handplan_tests_tools handplan-controller)
   # The scene generator and checks (tools/scenes), the scaling study and its
   # program (tools/scaling; started like the CLI, through the emulator if any).
   target_link_libraries(handplan_tests_tools PRIVATE handplan_scenes handplan_scaling)
@@ -64,6 +68,9 @@ if(HANDPLAN_BUILD_TOOLS)
   handplan_test_suite(sil LIBS handplan::sim handplan::planner handplan_io handplan_sil_rig LABELS sil)
 endif()
 add_subdirectory(c_api)
+if(HANDPLAN_FUZZ AND HANDPLAN_BUILD_TOOLS)
+  add_subdirectory(fuzz)
+endif()
 # The 1 kHz controller process, run for real (it sleeps on the wall clock: the
 # default scenario takes ~9 s); exit 0 = goal reached without contact.
 if(HANDPLAN_BUILD_TOOLS)

@@ -71,6 +71,9 @@ add_subdirectory(ompl_bench)
 add_subdirectory(scenes)
 add_subdirectory(scaling)
 
+# The large random sweep (tools/sweep/, docs/FUZZING.md).
+add_subdirectory(sweep)
+
 # Cross builds' host side: the firmware scenario generator, the result diff,
 # the firmware's printing code built for this machine (tools/cross/, docs/CROSS.md).
 add_subdirectory(cross)

@@ -4,8 +4,9 @@
 // progress — handplan_plan_step() with a bounded check budget. It plans the
 // scenario incrementally inside the loop, executes the path, and prints the
 // tracking error, the deadline misses and the tick and plan-step times.
-// Exit 0 when the goal is reached at rest without contact; 1 otherwise; 2 for
-// bad arguments or files.
+// Exit 0 when the goal is reached at rest, within --goal-tolerance, without
+// contact; 1 otherwise; 2 for bad arguments or files, or a lost write to
+// stdout; 3 for a file beyond a compiled capacity (docs/FORMATS.md).
 #include <sys/mman.h>
 #include <sched.h>
 #include <time.h>
@@ -20,6 +21,8 @@
 #include <string>
 #include <vector>
 
+#include "output_file.hpp"
+#include "range_options.hpp"
 #include "sil_rig.hpp"
 
 namespace {
@@ -55,26 +58,40 @@ Summary summarize(std::vector<Clock> v) {
   return s;
 }
 
-}  // namespace
 
-int main(int argc, char** argv) {
+// The option ranges (docs/FORMATS.md): the loop reserves its statistics for
+// max_seconds of periods up front (24 B per period: 86 MB at the bound).
+constexpr double kMaxLoopSeconds = 3600.0;
+constexpr std::int64_t kMaxPlanBudget = 1'000'000'000;
+
+int run(int argc, char** argv) {
+  namespace options = handplan::options;
   CLI::App app{"handplan-controller: plan and execute a scenario in a 1 kHz loop on the SIL mock"};
   std::string scenario = std::string(HANDPLAN_CONTROLLER_CONFIG_DIR) + "/scenarios/iros09-scenario2.json";
-  std::uint64_t seed = 1;
+  std::uint64_t seed = 0;
+  bool seed_given = false;
   std::int64_t budget = 40;
   double max_seconds = 60.0;
   bool no_noise = false;
   bool realtime = true;
   double goal_tolerance = 0.01;
   app.add_option("scenario", scenario, "scenario file (default: iros09-scenario2)");
-  app.add_option("--seed", seed, "planner seed");
-  app.add_option("--plan-budget", budget, "collision checks per plan step (one step per period)")
-      ->check(CLI::PositiveNumber);
-  app.add_option("--max-seconds", max_seconds, "give up after this much loop time")->check(CLI::PositiveNumber);
-  app.add_option("--goal-tolerance", goal_tolerance, "rad, per joint, for 'goal reached'")->check(CLI::PositiveNumber);
+  options::add_unsigned_option(app, "--seed", seed, "planner seed (default: the scenario's planner.seed)")
+      ->each([&seed_given](const std::string&) { seed_given = true; });
+  options::add_integer_option(app, "--plan-budget", budget, 1, kMaxPlanBudget,
+                              "collision checks per plan step, one step per period (default 40)");
+  options::add_real_option(app, "--max-seconds", max_seconds, options::RealRange{0.0, kMaxLoopSeconds, true, false},
+                           "give up after this much loop time, s (default 60)");
+  options::add_real_option(app, "--goal-tolerance", goal_tolerance, options::RealRange{0.0, 1.0, true, false},
+                           "rad, per joint, for 'goal reached' (default 0.01)");
   app.add_flag("--no-noise", no_noise, "switch the mock's sensor noise off");
   app.add_flag("!--no-realtime", realtime, "do not ask for SCHED_FIFO and locked memory");
-  CLI11_PARSE(app, argc, argv);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int rc = app.exit(e);  // --help: 0; bad arguments: 2
+    return rc == 0 ? 0 : 2;
+  }
 
   std::unique_ptr<handplan::controller::SilRig> rig;
   try {
@@ -82,10 +99,14 @@ int main(int argc, char** argv) {
     opt.scenario = scenario;
     opt.noise = !no_noise;
     rig = std::make_unique<handplan::controller::SilRig>(opt);
+  } catch (const handplan::io::CapacityError& e) {
+    std::fprintf(stderr, "handplan-controller: %s\n", e.what());
+    return 3;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "handplan-controller: %s\n", e.what());
     return 2;
   }
+  if (!seed_given) seed = rig->scenario().params.seed;
   const int n = rig->dof_count();
 
   // Real-time set-up where the machine allows it (not required: the loop
@@ -237,9 +258,38 @@ int main(int argc, char** argv) {
   std::printf("  cycle work (tick + mock + plan step): median %.2f us, worst %.2f us\n", work.median_us, work.max_us);
   std::printf("  deadline misses: %lld of %lld cycles (%lld while planning)\n", static_cast<long long>(misses),
               static_cast<long long>(cycles), static_cast<long long>(plan_misses));
-  std::printf("  final: %s, goal error %.3g mrad (true positions), contact %s\n",
-              phase == Phase::Done ? "goal reached" : handplan_status_name(final_status), goal_error * 1e3,
-              contact ? "YES" : "none");
   const bool ok = phase == Phase::Done && goal_error <= goal_tolerance && !contact;
+  // "goal reached" only for exit 0; otherwise what stopped it.
+  const char* outcome = "goal reached";
+  if (!ok) {
+    if (phase == Phase::Failed) {
+      outcome = handplan_status_name(final_status);
+    } else if (phase != Phase::Done) {
+      outcome = phase == Phase::Plan ? "time up while planning" : "time up while executing";
+    } else if (contact) {
+      outcome = "contact";
+    } else {
+      outcome = "not at the goal (error above --goal-tolerance)";
+    }
+  }
+  std::printf("  final: %s, goal error %.3g mrad (true positions), contact %s\n", outcome, goal_error * 1e3,
+              contact ? "YES" : "none");
   return ok ? 0 : 1;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  int code = 2;
+  try {
+    code = run(argc, argv);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "handplan-controller: %s\n", e.what());
+    code = 2;
+  }
+  if (!handplan::io::flush_stdout()) {
+    std::fprintf(stderr, "handplan-controller: cannot write the output to stdout\n");
+    return 2;
+  }
+  return code;
 }

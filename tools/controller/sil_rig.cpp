@@ -26,6 +26,7 @@ SilRig::SilRig(const RigOptions& options) : scenario_(io::load_scenario(options.
   }
   robot_ = std::make_unique<handplan_robot>();
   robot_->model = robot;
+  robot_->planner = scenario_.params;  // the robot's defaults and the scenario's planner block
 
   sim::MockConfig mc;
   if (sim::default_mock_config(robot, &mc) != Status::Ok) throw std::runtime_error("the mock refuses the robot");
@@ -63,8 +64,14 @@ handplan_plan_request SilRig::request(std::uint64_t seed) const {
   r.goal = goal_.data();
   r.dof_count = dof_count();
   r.seed = seed;
+  const PlannerParams& p = scenario_.params;
+  r.max_checks = p.max_checks;
+  r.max_dimension = p.max_dimension;
+  r.edge_mode = p.mode == EdgeMode::Paper ? HANDPLAN_EDGES_PAPER : HANDPLAN_EDGES_LAZY;
   return r;
 }
+
+handplan_plan_request SilRig::request() const { return request(scenario_.params.seed); }
 
 double max_joint_difference(const double* a, const double* b, int n) {
   double worst = 0.0;

@@ -42,8 +42,12 @@ class SilRig {
   // The firmware configuration (defaults plus this robot, devices and limits).
   handplan_config config() const;
   const std::vector<handplan_obstacle>& obstacles() const { return obstacles_; }
-  // The scenario's query (start and goal point into the rig), seeded.
+  // The scenario's query (start and goal point into the rig) with its planner
+  // block's max_checks, max_dimension and mode (the rest of the block reaches
+  // the planner through the handplan_robot's planner parameters), seeded with
+  // `seed` or the scenario's planner.seed.
   handplan_plan_request request(std::uint64_t seed) const;
+  handplan_plan_request request() const;
 
   // One simulated control period after the controller's tick: the devices move.
   void step() { mock_->step(); }

@@ -16,9 +16,13 @@ std::string limits_path_for_robot_file(const std::string& robot_path) {
 }
 
 MotionLimits load_limits(const std::string& path, const RobotModel& robot, LimitsInfo* info_out) {
+  return limits_from_json(read_json_file(path), path, robot, info_out);
+}
+
+MotionLimits limits_from_json(const nlohmann::json& doc, const std::string& path, const RobotModel& robot,
+                              LimitsInfo* info_out) {
   LimitsInfo info;
   info.path = path;
-  const nlohmann::json doc = read_json_file(path);
   JsonObject top(doc, path, "");
   if (top.string("format") != "handplan-limits/1") top.fail("format", "\"handplan-limits/1\"");
   info.robot = top.string("robot");

@@ -16,6 +16,7 @@
 
 #include "handplan/geometry/robot_model.hpp"
 #include "handplan/planner/trajectory.hpp"
+#include <nlohmann/json.hpp>
 
 namespace handplan::io {
 
@@ -30,5 +31,8 @@ struct LimitsInfo {
 std::string limits_path_for_robot_file(const std::string& robot_path);
 
 MotionLimits load_limits(const std::string& path, const RobotModel& robot, LimitsInfo* info = nullptr);
+// The same from a parsed document (`path` names it in messages).
+MotionLimits limits_from_json(const nlohmann::json& doc, const std::string& path, const RobotModel& robot,
+                              LimitsInfo* info = nullptr);
 
 }  // namespace handplan::io

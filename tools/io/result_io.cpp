@@ -76,7 +76,10 @@ nlohmann::json result_json(const ScenarioFile& s, const CollisionWorld& world, c
 }
 
 std::vector<DofVector> read_result_path(const std::string& file, const ScenarioFile& s) {
-  const nlohmann::json doc = read_json_file(file);
+  return result_path_from_json(read_json_file(file), file, s);
+}
+
+std::vector<DofVector> result_path_from_json(const nlohmann::json& doc, const std::string& file, const ScenarioFile& s) {
   if (!doc.is_object() || !doc.contains("path") || !doc["path"].is_array()) {
     throw LoadError(file + ": key 'path': expected an array of waypoints");
   }

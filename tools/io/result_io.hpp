@@ -26,5 +26,7 @@ nlohmann::json result_json(const ScenarioFile& s, const CollisionWorld& world, c
 
 // A path read back from a result file: joint values (rad) per waypoint.
 std::vector<DofVector> read_result_path(const std::string& path, const ScenarioFile& s);
+// The same from a parsed document (`file` names it in messages).
+std::vector<DofVector> result_path_from_json(const nlohmann::json& doc, const std::string& file, const ScenarioFile& s);
 
 }  // namespace handplan::io

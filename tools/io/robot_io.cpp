@@ -81,6 +81,18 @@ void primitive_bound(const Shape& s, RobotShape& out) {
   out.bound_radius = r;
 }
 
+void add_shape(RobotModel& robot, RobotShape&& s, JsonObject& where, const std::string& key) {
+  if (robot.shape_count == kMaxRobotShapes) {
+    where.fail_capacity(key, "at most " + std::to_string(kMaxRobotShapes) + " robot shapes in all (kMaxRobotShapes)");
+  }
+  for (int k = 0; k < robot.shape_count; ++k) {
+    if (std::string(robot.shapes[static_cast<std::size_t>(k)].name.c_str()) == s.name.c_str()) {
+      where.fail(key, std::string("shape names no other shape has; ") + printable(s.name.c_str()) + " is taken");
+    }
+  }
+  robot.shapes[static_cast<std::size_t>(robot.shape_count++)] = s;
+}
+
 }  // namespace
 
 std::vector<std::string> robot_search_dirs() {
@@ -98,11 +110,71 @@ std::string resolve_robot_path(const std::string& robot, const std::string& rela
   return std::string();
 }
 
+void add_hand_geometry(const nlohmann::json& geometry, const std::string& geometry_path, JsonObject& links,
+                       RobotModel& robot) {
+  JsonObject gtop(geometry, geometry_path, "");
+  if (gtop.string("format") != "handplan-geometry/1") gtop.fail("format", "\"handplan-geometry/1\"");
+  // The fit's own record (docs/GEOMETRY_FIT.md): read as what it is, not used.
+  for (const char* key : {"generated_by", "source", "note"}) gtop.string_or(key, "");
+  gtop.number_or("tolerance_mm", 0.0);
+  if (const auto* l = gtop.find("links"); l != nullptr && !l->is_object()) gtop.fail("links", "an object");
+  const auto& meshes = gtop.at("meshes");
+  if (!meshes.is_object()) gtop.fail("meshes", "an object: mesh name -> list of convex pieces");
+  gtop.reject_unknown_keys();
+  for (auto it = links.json().begin(); it != links.json().end(); ++it) {
+    const std::string link = it.key();
+    const int frame = find_frame(robot, link.c_str());
+    if (frame < 0) links.fail(link, "a frame name as key; " + printable(link) + " is not a frame");
+    const std::string mesh = links.string(link);
+    if (!meshes.contains(mesh)) {
+      links.fail(link, "a mesh named in " + geometry_path + "; " + printable(mesh) + " is not there");
+    }
+    const auto& pieces = meshes.at(mesh);
+    if (!pieces.is_array() || pieces.empty()) {
+      throw LoadError(geometry_path + ": key 'meshes." + printable(mesh) + "': expected a non-empty array of pieces");
+    }
+    for (std::size_t k = 0; k < pieces.size(); ++k) {
+      const std::string where = "meshes." + mesh + "[" + std::to_string(k) + "]";
+      JsonObject piece(pieces[k], geometry_path, where);
+      RobotShape rs;
+      const std::string name = pieces.size() == 1 ? link : link + "#" + std::to_string(k);
+      set_name(rs.name, name, links, link);
+      rs.frame = frame;
+      rs.shape.type = ShapeType::Convex;
+      const auto& verts = piece.at("vertices");
+      if (!verts.is_array() || verts.size() < 4) piece.fail("vertices", "an array of at least 4 [x, y, z] vertices");
+      if (verts.size() > static_cast<std::size_t>(kMaxHullVertices)) {
+        piece.fail_capacity("vertices", "at most " + std::to_string(kMaxHullVertices) +
+                                            " vertices (kMaxHullVertices), got " + std::to_string(verts.size()));
+      }
+      rs.shape.vertex_count = static_cast<int>(verts.size());
+      for (std::size_t v = 0; v < verts.size(); ++v) {
+        rs.shape.vertices[v] = vec3(as_numbers(verts[v], geometry_path, where + ".vertices[" + std::to_string(v) + "]", 3));
+      }
+      finalize_shape(rs.shape);
+      JsonObject cap = piece.object("capsule");
+      rs.bound_p0 = vec3(cap.numbers("p0", 3));
+      rs.bound_p1 = vec3(cap.numbers("p1", 3));
+      rs.bound_radius = cap.number("radius");
+      if (!(rs.bound_radius >= 0.0)) cap.fail("radius", "a non-negative radius in metres");
+      cap.reject_unknown_keys();
+      check_bound_holds(rs, geometry_path, where);
+      piece.integer_or("input_vertices", 0, std::numeric_limits<std::int64_t>::max(), 0);
+      piece.number_or("max_outside_mm", 0.0);
+      piece.reject_unknown_keys();
+      add_shape(robot, std::move(rs), links, link);
+    }
+  }
+}
+
 std::unique_ptr<RobotModel> load_robot(const std::string& path, RobotInfo* info_out) {
+  return robot_from_json(read_json_file(path), path, info_out);
+}
+
+std::unique_ptr<RobotModel> robot_from_json(const nlohmann::json& doc, const std::string& path, RobotInfo* info_out) {
   auto robot = std::make_unique<RobotModel>();
   RobotInfo info;
   info.path = path;
-  const nlohmann::json doc = read_json_file(path);
   JsonObject top(doc, path, "");
 
   if (top.string("format") != "handplan-robot/1") top.fail("format", "\"handplan-robot/1\"");
@@ -212,17 +284,6 @@ std::unique_ptr<RobotModel> load_robot(const std::string& path, RobotInfo* info_
   }
 
   // ---- shapes ----------------------------------------------------------------------
-  auto add_shape = [&](RobotShape&& s, JsonObject& where, const std::string& key) {
-    if (robot->shape_count == kMaxRobotShapes) {
-      where.fail_capacity(key, "at most " + std::to_string(kMaxRobotShapes) + " robot shapes in all (kMaxRobotShapes)");
-    }
-    for (int k = 0; k < robot->shape_count; ++k) {
-      if (std::string(robot->shapes[static_cast<std::size_t>(k)].name.c_str()) == s.name.c_str()) {
-        where.fail(key, std::string("shape names no other shape has; ") + printable(s.name.c_str()) + " is taken");
-      }
-    }
-    robot->shapes[static_cast<std::size_t>(robot->shape_count++)] = s;
-  };
   if (const auto* shapes = top.find("shapes")) {
     if (!shapes->is_array()) top.fail("shapes", "an array of shape objects");
     for (std::size_t i = 0; i < shapes->size(); ++i) {
@@ -262,7 +323,7 @@ std::unique_ptr<RobotModel> load_robot(const std::string& path, RobotInfo* info_
       sh.local = Pose{rpy(r[0] * to_rad, r[1] * to_rad, r[2] * to_rad), xyz};
       primitive_bound(sh, rs);
       s.reject_unknown_keys();
-      add_shape(std::move(rs), top, "shapes");
+      add_shape(*robot, std::move(rs), top, "shapes");
     }
   }
 
@@ -270,61 +331,8 @@ std::unique_ptr<RobotModel> load_robot(const std::string& path, RobotInfo* info_
   if (top.has("hand_geometry")) {
     JsonObject hg = top.object("hand_geometry");
     info.geometry_path = dir_of(path) + "/" + hg.string("file");
-    const nlohmann::json geo = read_json_file(info.geometry_path);
-    JsonObject gtop(geo, info.geometry_path, "");
-    if (gtop.string("format") != "handplan-geometry/1") gtop.fail("format", "\"handplan-geometry/1\"");
-    // The fit's own record (docs/GEOMETRY_FIT.md): read as what it is, not used.
-    for (const char* key : {"generated_by", "source", "note"}) gtop.string_or(key, "");
-    gtop.number_or("tolerance_mm", 0.0);
-    if (const auto* l = gtop.find("links"); l != nullptr && !l->is_object()) gtop.fail("links", "an object");
-    const auto& meshes = gtop.at("meshes");
-    if (!meshes.is_object()) gtop.fail("meshes", "an object: mesh name -> list of convex pieces");
-    gtop.reject_unknown_keys();
     JsonObject links = hg.object("links");
-    for (auto it = links.json().begin(); it != links.json().end(); ++it) {
-      const std::string link = it.key();
-      const int frame = find_frame(*robot, link.c_str());
-      if (frame < 0) links.fail(link, "a frame name as key; '" + link + "' is not a frame");
-      const std::string mesh = links.string(link);
-      if (!meshes.contains(mesh)) {
-        links.fail(link, "a mesh named in " + info.geometry_path + "; '" + mesh + "' is not there");
-      }
-      const auto& pieces = meshes.at(mesh);
-      if (!pieces.is_array() || pieces.empty()) {
-        throw LoadError(info.geometry_path + ": key 'meshes." + mesh + "': expected a non-empty array of pieces");
-      }
-      for (std::size_t k = 0; k < pieces.size(); ++k) {
-        const std::string where = "meshes." + mesh + "[" + std::to_string(k) + "]";
-        JsonObject piece(pieces[k], info.geometry_path, where);
-        RobotShape rs;
-        const std::string name = pieces.size() == 1 ? link : link + "#" + std::to_string(k);
-        set_name(rs.name, name, links, link);
-        rs.frame = frame;
-        rs.shape.type = ShapeType::Convex;
-        const auto& verts = piece.at("vertices");
-        if (!verts.is_array() || verts.size() < 4) piece.fail("vertices", "an array of at least 4 [x, y, z] vertices");
-        if (verts.size() > static_cast<std::size_t>(kMaxHullVertices)) {
-          piece.fail_capacity("vertices", "at most " + std::to_string(kMaxHullVertices) +
-                                              " vertices (kMaxHullVertices), got " + std::to_string(verts.size()));
-        }
-        rs.shape.vertex_count = static_cast<int>(verts.size());
-        for (std::size_t v = 0; v < verts.size(); ++v) {
-          rs.shape.vertices[v] = vec3(as_numbers(verts[v], info.geometry_path, where + ".vertices[" + std::to_string(v) + "]", 3));
-        }
-        finalize_shape(rs.shape);
-        JsonObject cap = piece.object("capsule");
-        rs.bound_p0 = vec3(cap.numbers("p0", 3));
-        rs.bound_p1 = vec3(cap.numbers("p1", 3));
-        rs.bound_radius = cap.number("radius");
-        if (!(rs.bound_radius >= 0.0)) cap.fail("radius", "a non-negative radius in metres");
-        cap.reject_unknown_keys();
-        check_bound_holds(rs, info.geometry_path, where);
-        piece.integer_or("input_vertices", 0, std::numeric_limits<std::int64_t>::max(), 0);
-        piece.number_or("max_outside_mm", 0.0);
-        piece.reject_unknown_keys();
-        add_shape(std::move(rs), hg, "links");
-      }
-    }
+    add_hand_geometry(read_json_file(info.geometry_path), info.geometry_path, links, *robot);
     hg.reject_unknown_keys();
   }
 

@@ -38,5 +38,13 @@ std::string resolve_robot_path(const std::string& robot, const std::string& rela
 // Load a robot file. The model is large (fixed capacities): it is heap-allocated
 // here, on the host, once.
 std::unique_ptr<RobotModel> load_robot(const std::string& path, RobotInfo* info = nullptr);
+// The same from a parsed document; `path` names it and anchors the geometry file.
+std::unique_ptr<RobotModel> robot_from_json(const nlohmann::json& doc, const std::string& path, RobotInfo* info = nullptr);
+
+// Adds the convex pieces of a geometry document (handplan-geometry/1) to the
+// frames `links` names (a robot file's hand_geometry.links); used by the
+// robot loader, and on its own by the fuzz targets.
+void add_hand_geometry(const nlohmann::json& geometry, const std::string& geometry_path, JsonObject& links,
+                       RobotModel& robot);
 
 }  // namespace handplan::io

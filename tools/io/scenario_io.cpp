@@ -92,9 +92,13 @@ void read_planner(JsonObject& p, ScenarioFile& s) {
 double angle_to_rad(const ScenarioFile& s) { return s.angle_unit == "deg" ? M_PI / 180.0 : 1.0; }
 
 ScenarioFile load_scenario(const std::string& path) {
+  return scenario_from_json(read_json_file(path), path,
+                            [](const std::string& robot_path, RobotInfo* info) { return load_robot(robot_path, info); });
+}
+
+ScenarioFile scenario_from_json(const nlohmann::json& doc, const std::string& path, const RobotLoader& load) {
   ScenarioFile s;
   s.path = path;
-  const nlohmann::json doc = read_json_file(path);
   JsonObject top(doc, path, "");
   const std::string format = top.string("format");
   if (format != "handplan-scenario/1") top.fail("format", "\"handplan-scenario/1\", got " + printable(format));
@@ -115,7 +119,7 @@ ScenarioFile load_scenario(const std::string& path) {
     top.fail("robot", "a robot name found in" + dirs + ", or a path to a robot file; " + printable(s.robot_ref) + " is neither");
   }
   try {
-    s.robot = load_robot(robot_path, &s.robot_info);
+    s.robot = load(robot_path, &s.robot_info);
   } catch (const CapacityError& e) {
     throw CapacityError(path + ": key 'robot': the robot file failed to load: " + e.what());
   } catch (const LoadError& e) {

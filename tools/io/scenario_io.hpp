@@ -2,6 +2,7 @@
 // structs: the robot, the scene, start and goal, the planner parameters.
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -35,6 +36,11 @@ struct ScenarioFile {
 };
 
 ScenarioFile load_scenario(const std::string& path);
+
+// The same from a parsed document (`path` names it in messages and anchors a
+// relative robot path); `load` loads the robot file the scenario names.
+using RobotLoader = std::function<std::unique_ptr<RobotModel>(const std::string& robot_path, RobotInfo* info)>;
+ScenarioFile scenario_from_json(const nlohmann::json& doc, const std::string& path, const RobotLoader& load);
 
 // The scenario's angle unit: file value -> radians factor.
 double angle_to_rad(const ScenarioFile& s);

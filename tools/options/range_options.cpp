@@ -113,7 +113,7 @@ CLI::Option* add_integer_option(CLI::App& app, const std::string& name, std::int
   const std::string range = io::integer_range_text(lo, hi);
   auto* opt = app.add_option_function<std::string>(
       name, [&target](const std::string& text) { target = *parse_integer(text); },
-      help + " (a decimal integer, " + range + ")");
+      help + "; decimal, " + range);
   opt->check(CLI::Validator(
       [lo, hi, range](std::string& text) -> std::string {
         const auto v = parse_integer(text);
@@ -130,7 +130,7 @@ CLI::Option* add_int_option(CLI::App& app, const std::string& name, int& target,
   const std::string range = io::integer_range_text(lo, hi);
   auto* opt = app.add_option_function<std::string>(
       name, [&target](const std::string& text) { target = static_cast<int>(*parse_integer(text)); },
-      help + " (a decimal integer, " + range + ")");
+      help + "; decimal, " + range);
   opt->check(CLI::Validator(
       [lo, hi, range](std::string& text) -> std::string {
         const auto v = parse_integer(text);
@@ -146,7 +146,7 @@ CLI::Option* add_unsigned_option(CLI::App& app, const std::string& name, std::ui
                                  const std::string& help) {
   auto* opt = app.add_option_function<std::string>(
       name, [&target](const std::string& text) { target = *parse_unsigned(text); },
-      help + " (a decimal integer, 0 .. 2^64 - 1)");
+      help + "; decimal, 0 .. 2^64 - 1");
   opt->check(CLI::Validator(
       [](std::string& text) -> std::string {
         if (!parse_unsigned(text)) return "expected a decimal integer in 0 .. 2^64 - 1, got " + quoted_arg(text);
@@ -162,7 +162,7 @@ CLI::Option* add_real_option(CLI::App& app, const std::string& name, double& tar
   const std::string text = range.text();
   auto* opt = app.add_option_function<std::string>(
       name, [&target](const std::string& value) { target = *parse_real(value); },
-      help + " (a decimal number in " + text + ")");
+      help + "; decimal, in " + text);
   opt->check(CLI::Validator(
       [range, text](std::string& value) -> std::string {
         const auto v = parse_real(value);
