@@ -9,6 +9,7 @@ packages=(
   libeigen3-dev libccd-dev doctest-dev
   nlohmann-json3-dev libcli11-dev libbenchmark-dev libqhull-dev
   libompl-dev  # optional for the build: handplan-ompl-bench (tools/ompl_bench/)
+  clang libfuzzer-14-dev  # the ASan + UBSan build with the libFuzzer targets (tests/fuzz/)
 )
 
 missing=()

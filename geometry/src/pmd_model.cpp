@@ -1,6 +1,7 @@
 #include "handplan/geometry/pmd_model.hpp"
 
 #include <cmath>
+#include <limits>
 
 #include <Eigen/QR>
 
@@ -16,7 +17,7 @@ void hand_from_glove(const PmdModel& pmd, const PmdVector& glove, HandVector& ha
 
 Status glove_from_hand(const PmdModel& pmd, const HandVector& hand_norm, PmdVector& glove,
                        int* broken_dof) noexcept {
-  glove.setConstant(pmd.dims, NAN);
+  glove.setConstant(pmd.dims, std::numeric_limits<double>::quiet_NaN());
   // First pass: each coordinate takes the value of the first DOF it drives.
   for (int d = 0; d < kHandDofs; ++d) {
     const auto i = static_cast<std::size_t>(d);

@@ -20,7 +20,7 @@ targets=("$@")
 # The seeds of each target: its own folder, plus the repository's files of its format.
 seeds() {
   local t=$1
-  echo "$here/corpus/$t"
+  if [ -d "$here/corpus/$t" ]; then echo "$here/corpus/$t"; fi
   case $t in
     scenario) echo "$src/config/scenarios" ;;
     robot | geometry | limits) echo "$src/config/robots" ;;

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <memory>
 
 #include "alloc_counter.hpp"
@@ -368,6 +369,72 @@ TEST_CASE("every planner's path is valid and ends exactly at start and goal") {
       if (prm->plan(request_for(s, static_cast<std::uint64_t>(seed), EdgeMode::Lazy), *result) == Status::Ok) {
         expect_valid_path(s, prm->checker().space(), *result);
       }
+    }
+  }
+}
+
+TEST_CASE("every planner refuses an edge resolution coarser than the robot's bound, and a negative smoothing count") {
+  const io::ScenarioFile s = io::load_scenario(scenario_path("iros09-scenario1"));
+  REQUIRE(s.robot->max_edge_resolution == 0.01);  // sah_arm3: its default edge resolution
+  auto pmd = std::make_unique<PmdPlanner<>>();
+  auto prm = std::make_unique<PrmPlanner<>>();
+  auto rrt = std::make_unique<RrtConnectPlanner<>>();
+  REQUIRE(pmd->init(s.robot.get(), s.scene.get()) == Status::Ok);
+  REQUIRE(prm->init(s.robot.get(), s.scene.get()) == Status::Ok);
+  REQUIRE(rrt->init(s.robot.get(), s.scene.get()) == Status::Ok);
+  auto result = std::make_unique<PlanResult>();
+  for (double resolution : {10.0, 0.0100001, std::numeric_limits<double>::infinity(), -0.01, 0.0}) {
+    CAPTURE(resolution);
+    for (EdgeMode mode : {EdgeMode::Lazy, EdgeMode::Paper}) {
+      PlanRequest req = request_for(s, 1, mode);
+      req.params.edge_resolution = resolution;
+      CHECK(pmd->plan(req, *result) == Status::InvalidArgument);
+      CHECK(prm->plan(req, *result) == Status::InvalidArgument);
+      CHECK(rrt->plan(req, *result) == Status::InvalidArgument);
+    }
+  }
+  PlanRequest at_bound = request_for(s, 1, EdgeMode::Lazy);
+  at_bound.params.edge_resolution = 0.01;
+  CHECK(pmd->plan(at_bound, *result) == Status::Ok);
+  PlanRequest negative = request_for(s, 1, EdgeMode::Lazy);
+  negative.params.smoothing_attempts = -5;
+  CHECK(pmd->plan(negative, *result) == Status::InvalidArgument);
+  CHECK(prm->plan(negative, *result) == Status::InvalidArgument);
+  CHECK(rrt->plan(negative, *result) == Status::InvalidArgument);
+}
+
+TEST_CASE("max_checks bounds the smoothing too: the path is returned as smoothed so far") {
+  const io::ScenarioFile s = io::load_scenario(scenario_path("iros09-scenario1"));
+  auto pmd = std::make_unique<PmdPlanner<>>();
+  auto prm = std::make_unique<PrmPlanner<>>();
+  auto rrt = std::make_unique<RrtConnectPlanner<>>();
+  REQUIRE(pmd->init(s.robot.get(), s.scene.get()) == Status::Ok);
+  REQUIRE(prm->init(s.robot.get(), s.scene.get()) == Status::Ok);
+  REQUIRE(rrt->init(s.robot.get(), s.scene.get()) == Status::Ok);
+  auto result = std::make_unique<PlanResult>();
+  for (std::uint64_t seed = 1; seed <= static_cast<std::uint64_t>(std::max(2, test::sweep_count(10) / 3)); ++seed) {
+    CAPTURE(seed);
+    PlanRequest unbounded = request_for(s, seed, EdgeMode::Lazy);
+    unbounded.params.smoothing_attempts = 100000;
+    REQUIRE(pmd->plan(unbounded, *result) == Status::Ok);
+    const std::int64_t unbounded_checks = result->collision_checks;
+    PlanRequest bounded = unbounded;
+    bounded.params.max_checks = 3000;  // above the ~1,200 checks scenario 1 needs to find a path
+    REQUIRE(unbounded_checks > bounded.params.max_checks);  // the smoothing would have gone on
+    const Status st_pmd = pmd->plan(bounded, *result);
+    CHECK(st_pmd == Status::Ok);
+    CHECK(result->collision_checks <= bounded.params.max_checks);
+    if (st_pmd == Status::Ok) expect_valid_path(s, pmd->checker().space(), *result);
+    // The baselines may not find a path within the budget; when they do, the same holds.
+    const Status st_prm = prm->plan(bounded, *result);
+    if (st_prm == Status::Ok) {
+      CHECK(result->collision_checks <= bounded.params.max_checks);
+      expect_valid_path(s, prm->checker().space(), *result);
+    }
+    const Status st_rrt = rrt->plan(bounded, *result);
+    if (st_rrt == Status::Ok) {
+      CHECK(result->collision_checks <= bounded.params.max_checks);
+      expect_valid_path(s, rrt->checker().space(), *result);
     }
   }
 }

@@ -201,3 +201,42 @@ TEST_CASE("shortcut smoothing allocates nothing") {
   LocalPlanner<Discs> recheck(world);
   CHECK(recheck.check_path(*path));
 }
+
+TEST_CASE("a smoothing run stops at its check budget, keeping a valid path no longer than before") {
+  Rng world_rng(test::sweep_seed(54));
+  auto map = std::make_unique<GridMap>();
+  auto search = std::make_unique<GraphSearch<441>>();
+  const int cases = test::sweep_count(20);
+  int budgeted = 0;
+  for (int c = 0; c < cases; ++c) {
+    const Discs world = random_discs(world_rng);
+    auto path = std::make_unique<DefaultWaypointPath>();
+    grid_path(world_rng, world, *map, *search, *path);
+    if (path->size() < 3) continue;
+    for (std::int64_t budget : {1, 7, 50}) {
+      CAPTURE(budget);
+      auto copy = std::make_unique<DefaultWaypointPath>(*path);
+      LocalPlanner<Discs> planner(world);
+      Rng rng(static_cast<std::uint64_t>(c + 1));
+      ShortcutOptions options{100000, 1e-9};
+      options.max_checks = budget;
+      const ShortcutResult r = shortcut_path(*copy, planner, rng, options);
+      CHECK(r.status == Status::Ok);
+      CHECK(r.checks <= budget);
+      CHECK(r.attempts < 100000);  // the budget ended it, not the attempts
+      CHECK(r.length_after <= r.length_before + 1e-12);
+      CHECK(planner.check_path(*copy));
+      ++budgeted;
+    }
+  }
+  CHECK(budgeted > 0);
+  Discs empty;
+  LocalPlanner<Discs> planner(empty);
+  WaypointPath<3> line;
+  REQUIRE(line.push_back(point(0.1, 0.1)));
+  REQUIRE(line.push_back(point(0.9, 0.9)));
+  Rng rng(1);
+  ShortcutOptions negative{5, 1e-9};
+  negative.max_checks = -1;
+  CHECK(shortcut_path(line, planner, rng, negative).status == Status::InvalidArgument);
+}

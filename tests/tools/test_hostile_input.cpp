@@ -400,15 +400,20 @@ TEST_CASE("hostile input: names are unique, printable, and the robot's hand DOF 
 }
 
 TEST_CASE("hostile input: validate reports a degrees scenario in degrees") {
-  const std::string result = test::scratch_path("deg_result.json");
-  REQUIRE(run("plan " + scenario("iros09-scenario1") + " --json --out " + result).exit_code == 0);
-  auto j = nlohmann::json::parse(read_text(result));
-  REQUIRE(j["path"].size() > 2);
-  j["path"][1]["arm"][0] = 40.0;  // the shoulder's range is -22.5 .. 22.5 deg
-  const Run r = run("validate " + scenario("iros09-scenario1") + " " + write_json("deg_bad.json", j));
+  // An empty scene, and a path whose middle waypoint turns the shoulder past
+  // its range (-22.5 .. 22.5 deg): the first bad sample is out of range.
+  auto j = scenario1();
+  j["obstacles"] = nlohmann::json::array();
+  const std::string empty = write_json("deg_empty.json", j);
+  nlohmann::json middle = {{"arm", j["start"]["arm"]}, {"hand", j["start"]["hand"]}};
+  middle["arm"][0] = 30.0;
+  const nlohmann::json result = {
+      {"path", {{{"arm", j["start"]["arm"]}, {"hand", j["start"]["hand"]}}, middle,
+                {{"arm", j["goal"]["arm"]}, {"hand", j["goal"]["hand"]}}}}};
+  const Run r = run("validate " + empty + " " + write_json("deg_bad.json", result));
   CHECK(r.exit_code == 1);
-  CHECK(has(r.err, "shoulder"));
-  CHECK(has(r.err, " deg"));
+  CHECK(has(r.err, "out of range: shoulder = 22.5"));
+  CHECK(has(r.err, " deg (range -22.5 .. 22.5 deg)"));
   CHECK(!has(r.err, " rad"));
 }
 
