@@ -53,7 +53,7 @@ if(HANDPLAN_BUILD_TOOLS)
   add_dependencies(handplan_tests_tools handplan-controller)
   # The scene generator and checks (tools/scenes), the scaling study and its
   # program (tools/scaling; started like the CLI, through the emulator if any).
-  target_link_libraries(handplan_tests_tools PRIVATE handplan_scenes handplan_scaling)
+  target_link_libraries(handplan_tests_tools PRIVATE handplan_scenes handplan_scaling handplan_sweep)
   string(STRIP "${_hp_emulator} $<TARGET_FILE:handplan-scaling>" _hp_scaling)
   target_compile_definitions(handplan_tests_tools PRIVATE HANDPLAN_SCALING="${_hp_scaling}")
   add_dependencies(handplan_tests_tools handplan-scaling)

@@ -115,6 +115,18 @@ struct RobotCase {
 
 }  // namespace
 
+std::vector<std::string> all_planners() {
+  // io::planner_names() is "pmd, prm, rrtc": every planner run_planner knows.
+  std::vector<std::string> out;
+  std::string names = io::planner_names();
+  for (std::size_t at = 0; at < names.size();) {
+    const std::size_t comma = names.find(", ", at);
+    out.push_back(names.substr(at, comma == std::string::npos ? std::string::npos : comma - at));
+    at = comma == std::string::npos ? names.size() : comma + 2;
+  }
+  return out;
+}
+
 SweepReport run_sweep(const SweepOptions& opt, std::ostream* progress) {
   SweepReport report;
   const auto t0 = Clock::now();
@@ -127,8 +139,7 @@ SweepReport run_sweep(const SweepOptions& opt, std::ostream* progress) {
     r.resolution = io::default_validate_resolution(r.info);
     robots.push_back(std::move(r));
   }
-  const std::vector<std::string> planners =
-      opt.planners.empty() ? std::vector<std::string>{"pmd", "prm", "rrtc"} : opt.planners;
+  const std::vector<std::string> planners = opt.planners.empty() ? all_planners() : opt.planners;
   Rng rng(opt.seed);
   auto checker = std::make_unique<ConfigChecker>();
   std::int64_t scene_index = 0;

@@ -20,7 +20,7 @@ struct SweepOptions {
   std::int64_t queries = 1000;              // start-goal queries in all (each run by every planner)
   std::uint64_t seed = 1;
   std::vector<std::string> robots{"sah_arm3", "sah_tx90"};  // names in config/robots/, taken in turn
-  std::vector<std::string> planners;        // empty: every planner run_planner knows
+  std::vector<std::string> planners;        // empty: all_planners()
   std::int64_t max_checks = 3000;           // each run's planner.max_checks
   int queries_per_scene = 4;
   int max_obstacles = 64;                   // kMaxObstacles at most
@@ -48,6 +48,9 @@ struct SweepReport {
   bool time_limit_hit = false;
   double seconds = 0.0;
 };
+
+// Every planner io::run_planner knows, by name.
+std::vector<std::string> all_planners();
 
 // Runs the sweep; throws io::LoadError for a robot that does not load.
 SweepReport run_sweep(const SweepOptions& options, std::ostream* progress);

@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "json_reader.hpp"
+#include "run_planner.hpp"
 #include "output_file.hpp"
 #include "range_options.hpp"
 #include "sweep.hpp"
@@ -20,7 +21,7 @@ int main(int argc, char** argv) {
   options::add_integer_option(app, "--queries", opt.queries, 1, 100'000'000, "start-goal queries (default 1000)");
   options::add_unsigned_option(app, "--seed", opt.seed, "the sweep's seed (default 1)");
   app.add_option("--robots", opt.robots, "robot names, taken in turn (default sah_arm3,sah_tx90)")->delimiter(',');
-  app.add_option("--planners", opt.planners, "planners (default pmd,prm,rrtc)")->delimiter(',');
+  app.add_option("--planners", opt.planners, "planners (default: all of them)")->delimiter(',');
   options::add_integer_option(app, "--max-checks", opt.max_checks, 1, std::numeric_limits<std::int64_t>::max(),
                               "each run's collision-check budget (default 3000)");
   options::add_int_option(app, "--queries-per-scene", opt.queries_per_scene, 1, 1000, "queries per scene (default 4)");
@@ -35,7 +36,7 @@ int main(int argc, char** argv) {
     return rc == 0 ? 0 : 2;
   }
   for (const auto& p : opt.planners) {
-    if (p != "pmd" && p != "prm" && p != "rrtc") {
+    if (!handplan::io::known_planner(p)) {
       std::cerr << "handplan-sweep: --planners: unknown planner " << handplan::io::printable(p) << "\n";
       return 2;
     }

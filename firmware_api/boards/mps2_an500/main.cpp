@@ -2,8 +2,8 @@
 // (generated from config/ at build time) once through the C firmware API, in
 // bounded plan steps, prints the result as `handplan plan --json` does between
 // two marker lines, then the figures (SysTick ticks, instructions, stack), and
-// exits with the CLI's exit code (0 solved, 1 no path, 2 bad input, 3 a
-// capacity exhausted; 4 a fault or a blown stack).
+// exits with the CLI's exit code (0 solved, 1 no path, 2 any other error
+// status, faults included, 3 a capacity exhausted; 4 a blown stack).
 #include "board.hpp"
 #include "decimal.hpp"
 #include "embedded_scenario.hpp"
