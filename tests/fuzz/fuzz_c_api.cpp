@@ -1,13 +1,15 @@
 // The firmware C API's conversions of caller data (handplan.h): the scene
 // (handplan_set_scene), the query (handplan_plan_begin and a few bounded
 // plan steps) and the configuration (handplan_init), on the SIL rig of
-// iros09-scenario2. The input's first byte picks the call; the rest is read
+// iros09-scenario2. The input's first byte picks the call (mod 8: 0-2 scene,
+// 3-6 query, 7 configuration); the rest is read
 // as raw values (doubles with every bit pattern: NaN, infinities, denormals).
 // Every call must return a status, never crash; a refused configuration
 // leaves the context re-initializable.
 #include <algorithm>
 #include <array>
 #include <cstring>
+#include <memory>
 #include <vector>
 
 #include "fuzz_support.hpp"
@@ -37,18 +39,27 @@ class Reader {
   std::size_t pos_ = 0;
 };
 
-handplan::controller::SilRig& rig() {
-  static handplan::controller::SilRig r([] {
-    handplan::controller::RigOptions o;
-    o.scenario = handplan::fuzz::config_dir() + "/scenarios/iros09-scenario2.json";
-    return o;
-  }());
+// The rig's devices cannot be configured again once shut down (their
+// lifecycle ends in Finalized): a new configuration gets a new rig.
+std::unique_ptr<handplan::controller::SilRig>& rig_slot() {
+  static std::unique_ptr<handplan::controller::SilRig> r;
   return r;
 }
+handplan::controller::SilRig& rig() { return *rig_slot(); }
+void new_rig() {
+  handplan::controller::RigOptions o;
+  o.scenario = handplan::fuzz::config_dir() + "/scenarios/iros09-scenario2.json";
+  rig_slot() = std::make_unique<handplan::controller::SilRig>(o);
+}
 
+// A fresh rig, initialized with its own configuration and scene.
 void init_good() {
+  (void)handplan_shutdown();
+  new_rig();
   const handplan_config config = rig().config();
   if (handplan_init(&config) != HANDPLAN_OK) __builtin_trap();
+  const auto& obstacles = rig().obstacles();
+  if (handplan_set_scene(obstacles.data(), static_cast<int>(obstacles.size())) != HANDPLAN_OK) __builtin_trap();
 }
 
 void fuzz_scene(Reader& in) {
@@ -116,6 +127,8 @@ void fuzz_plan(Reader& in) {
 }
 
 void fuzz_config(Reader& in) {
+  (void)handplan_shutdown();
+  new_rig();
   handplan_config c = rig().config();
   static std::array<double, HANDPLAN_MAX_DOFS> velocity{}, acceleration{}, jerk{};
   const std::uint8_t flags = in.byte();
@@ -145,7 +158,6 @@ void fuzz_config(Reader& in) {
     c.capacities.max_obstacles = in.raw<int>();
     c.abi_version = in.byte() & 1 ? in.raw<int>() : c.abi_version;
   }
-  (void)handplan_shutdown();
   if (handplan_init(in.byte() == 0 ? nullptr : &c) != HANDPLAN_OK) init_good();
 }
 
@@ -154,15 +166,16 @@ void fuzz_config(Reader& in) {
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   static const bool ready = [] {
     init_good();
-    const auto& obstacles = rig().obstacles();
-    return handplan_set_scene(obstacles.data(), static_cast<int>(obstacles.size())) == HANDPLAN_OK;
+    return true;
   }();
-  if (!ready) __builtin_trap();
+  (void)ready;
   Reader in(data, size);
-  switch (in.byte() % 3) {
-    case 0: fuzz_scene(in); break;
-    case 1: fuzz_plan(in); break;
-    default: fuzz_config(in); break;
+  // A new configuration costs a new rig and the collision world's self-pair
+  // proof: one input in eight.
+  switch (in.byte() % 8) {
+    case 0: case 1: case 2: fuzz_scene(in); break;
+    case 7: fuzz_config(in); break;
+    default: fuzz_plan(in); break;
   }
   return 0;
 }

@@ -17,7 +17,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   try {
     const std::vector<DofVector> path = io::result_path_from_json(
         io::parse_json_text(fuzz::text_of(data + 1, size - 1), "fuzz_validate.json"), "fuzz_validate.json", scenario);
-    const io::PathCheck check = io::validate_path(*scenario.robot, *scenario.scene, path, resolution);
+    static io::PathValidator validator(*scenario.robot, *scenario.scene);
+    const io::PathCheck check = validator.check(path, resolution);
     // Valid means every sample the resolution demands was taken.
     if (check.valid) {
       const std::int64_t demanded = io::validate_sample_count(*scenario.robot, path, resolution);

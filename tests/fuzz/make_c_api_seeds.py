@@ -57,7 +57,7 @@ for name in sorted(os.listdir(os.path.join(config, "scenarios"))):
 # A query at the rig's start and goal (offsets 0), seed 1, max_checks 0, all
 # dimensions, lazy edges, four steps of 100 checks, then the path.
 arm_dofs, dofs = 3, 16
-write("plan-rig", bytes([1, 0]) + bytes([2, 2] * dofs) + struct.pack("<Q", 1) + bytes([0, 2, 0]) +
+write("plan-rig", bytes([3, 0]) + bytes([2, 2] * dofs) + struct.pack("<Q", 1) + bytes([0, 2, 0]) +
       bytes([100] * 4) + bytes([66]))
 # The rig's configuration, re-initialized as it is.
-write("config-rig", bytes([2, 0, 1]))
+write("config-rig", bytes([7, 0, 1]))

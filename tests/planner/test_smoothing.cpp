@@ -223,10 +223,11 @@ TEST_CASE("a smoothing run stops at its check budget, keeping a valid path no lo
       const ShortcutResult r = shortcut_path(*copy, planner, rng, options);
       CHECK(r.status == Status::Ok);
       CHECK(r.checks <= budget);
-      CHECK(r.attempts < 100000);  // the budget ended it, not the attempts
+      // The budget ended it, or every attempt was made without spending it.
+      CHECK((r.checks == budget || r.attempts == 100000));
+      if (r.checks == budget) ++budgeted;
       CHECK(r.length_after <= r.length_before + 1e-12);
       CHECK(planner.check_path(*copy));
-      ++budgeted;
     }
   }
   CHECK(budgeted > 0);

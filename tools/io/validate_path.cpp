@@ -40,15 +40,33 @@ std::int64_t validate_sample_count(const RobotModel& robot, const std::vector<Do
   return static_cast<std::int64_t>(total);
 }
 
-PathCheck validate_path(const RobotModel& robot_in, const Scene& scene, const std::vector<DofVector>& path,
+PathValidator::PathValidator(const RobotModel& robot, const Scene& scene)
+    : robot_(std::make_unique<RobotModel>(robot)), scene_(std::make_unique<Scene>(scene)),
+      world_(std::make_unique<CollisionWorld>()) {
+  robot_->scene_padding = 0.0;
+  robot_->self_padding = 0.0;
+  ready_ = world_->init(robot_.get(), scene_.get()) == Status::Ok;
+}
+
+void PathValidator::set_scene(const Scene& scene) {
+  *scene_ = scene;
+  ready_ = ready_ && world_->set_scene(scene_.get()) == Status::Ok;
+}
+
+PathCheck validate_path(const RobotModel& robot, const Scene& scene, const std::vector<DofVector>& path,
                         double resolution) {
+  PathValidator validator(robot, scene);
+  return validator.check(path, resolution);
+}
+
+PathCheck PathValidator::check(const std::vector<DofVector>& path, double resolution) {
   PathCheck out;
   if (path.size() < 2) {
     out.valid = false;
     out.reason = "a path needs at least two waypoints";
     return out;
   }
-  const std::int64_t planned = validate_sample_count(robot_in, path, resolution);
+  const std::int64_t planned = validate_sample_count(*robot_, path, resolution);
   if (planned < 0) {
     out.valid = false;
     out.refused = true;
@@ -58,15 +76,13 @@ PathCheck validate_path(const RobotModel& robot_in, const Scene& scene, const st
     out.reason = msg.str();
     return out;
   }
-  auto robot = std::make_unique<RobotModel>(robot_in);
-  robot->scene_padding = 0.0;
-  robot->self_padding = 0.0;
-  auto world = std::make_unique<CollisionWorld>();
-  if (world->init(robot.get(), &scene) != Status::Ok) {
+  if (!ready_) {
     out.valid = false;
     out.reason = "the collision world rejected the robot or scene";
     return out;
   }
+  const RobotModel* robot = robot_.get();
+  CollisionWorld* world = world_.get();
   for (std::size_t i = 0; i + 1 < path.size(); ++i) {
     const DofVector& a = path[i];
     const DofVector& b = path[i + 1];

@@ -9,6 +9,7 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -50,5 +51,23 @@ std::int64_t validate_sample_count(const RobotModel& robot, const std::vector<Do
 
 PathCheck validate_path(const RobotModel& robot, const Scene& scene, const std::vector<DofVector>& path,
                         double resolution = kValidateResolution);
+
+// The same checker kept for many paths in one scene (the sweep, the fuzz
+// target): the unpadded robot and its collision world are set up once.
+class PathValidator {
+ public:
+  PathValidator(const RobotModel& robot, const Scene& scene);
+  PathValidator(const PathValidator&) = delete;
+  PathValidator& operator=(const PathValidator&) = delete;
+  // Another scene for the same robot (the world's self-pair proof is kept).
+  void set_scene(const Scene& scene);
+  PathCheck check(const std::vector<DofVector>& path, double resolution);
+
+ private:
+  std::unique_ptr<RobotModel> robot_;  // the robot with both paddings 0
+  std::unique_ptr<Scene> scene_;
+  std::unique_ptr<CollisionWorld> world_;
+  bool ready_ = false;
+};
 
 }  // namespace handplan::io

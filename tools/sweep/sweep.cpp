@@ -111,6 +111,7 @@ struct RobotCase {
   io::RobotInfo info;
   Box box;
   double resolution = 0.0;  // the validator's
+  std::unique_ptr<io::PathValidator> validator;
 };
 
 }  // namespace
@@ -137,14 +138,21 @@ SweepReport run_sweep(const SweepOptions& opt, std::ostream* progress) {
     r.model = io::load_robot(opt.config_dir + "/robots/" + name + ".json", &r.info);
     r.box = reach_box(*r.model);
     r.resolution = io::default_validate_resolution(r.info);
+    r.validator = std::make_unique<io::PathValidator>(*r.model, Scene{});
     robots.push_back(std::move(r));
   }
   const std::vector<std::string> planners = opt.planners.empty() ? all_planners() : opt.planners;
   Rng rng(opt.seed);
   auto checker = std::make_unique<ConfigChecker>();
   std::int64_t scene_index = 0;
+  const auto robot_count = static_cast<std::int64_t>(robots.size());
   while (report.queries < opt.queries) {
-    RobotCase& robot = robots[static_cast<std::size_t>(scene_index++ % static_cast<std::int64_t>(robots.size()))];
+    // The robots in blocks of queries, not in turn: a planner's collision
+    // world proves its self pairs apart once per robot (and reuses the proof
+    // while the robot stays), which costs more than a query.
+    const std::int64_t block = std::min(report.queries * robot_count / opt.queries, robot_count - 1);
+    RobotCase& robot = robots[static_cast<std::size_t>(block)];
+    ++scene_index;
     io::ScenarioFile s;
     s.path = "sweep";
     s.name = "sweep-" + std::to_string(scene_index);
@@ -160,6 +168,7 @@ SweepReport run_sweep(const SweepOptions& opt, std::ostream* progress) {
       ++report.scenes_without_query;
       continue;
     }
+    robot.validator->set_scene(*s.scene);
     int made = 0;
     for (int k = 0; k < opt.queries_per_scene && report.queries < opt.queries; ++k) {
       if (opt.time_limit_s > 0.0 &&
@@ -189,7 +198,7 @@ SweepReport run_sweep(const SweepOptions& opt, std::ostream* progress) {
           space.to_joints(run.result.path[w], q);
           path.push_back(q);
         }
-        const io::PathCheck check = io::validate_path(*s.robot, *s.scene, path, robot.resolution);
+        const io::PathCheck check = robot.validator->check(path, robot.resolution);
         ++report.paths_validated;
         report.validation_samples += check.samples;
         if (!check.valid) report.invalid.push_back(InvalidPath{robot.name, planner, query, check.reason});
