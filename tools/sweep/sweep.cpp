@@ -147,12 +147,12 @@ SweepReport run_sweep(const SweepOptions& opt, std::ostream* progress) {
   std::int64_t scene_index = 0;
   const auto robot_count = static_cast<std::int64_t>(robots.size());
   while (report.queries < opt.queries) {
-    // The robots in blocks of queries, not in turn: a planner's collision
-    // world proves its self pairs apart once per robot (and reuses the proof
-    // while the robot stays), which costs more than a query.
-    const std::int64_t block = std::min(report.queries * robot_count / opt.queries, robot_count - 1);
-    RobotCase& robot = robots[static_cast<std::size_t>(block)];
-    ++scene_index;
+    // The robots in turn by blocks of kScenesPerRobot scenes, not scene by
+    // scene: a planner's collision world proves its self pairs apart once per
+    // robot (and reuses the proof while the robot stays), which costs more
+    // than a query; a capped run still covers every robot.
+    constexpr std::int64_t kScenesPerRobot = 32;
+    RobotCase& robot = robots[static_cast<std::size_t>((scene_index++ / kScenesPerRobot) % robot_count)];
     io::ScenarioFile s;
     s.path = "sweep";
     s.name = "sweep-" + std::to_string(scene_index);

@@ -19,7 +19,7 @@ namespace handplan::sweep {
 struct SweepOptions {
   std::int64_t queries = 1000;              // start-goal queries in all (each run by every planner)
   std::uint64_t seed = 1;
-  std::vector<std::string> robots{"sah_arm3", "sah_tx90"};  // names in config/robots/, an equal block of queries each
+  std::vector<std::string> robots{"sah_arm3", "sah_tx90"};  // names in config/robots/, in turn by blocks of 32 scenes
   std::vector<std::string> planners;        // empty: all_planners()
   std::int64_t max_checks = 3000;           // each run's planner.max_checks
   int queries_per_scene = 4;

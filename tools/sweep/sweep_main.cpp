@@ -20,7 +20,7 @@ int main(int argc, char** argv) {
   CLI::App app{"handplan-sweep: random scenes and queries, every planner, every path validated densely"};
   options::add_integer_option(app, "--queries", opt.queries, 1, 100'000'000, "start-goal queries (default 1000)");
   options::add_unsigned_option(app, "--seed", opt.seed, "the sweep's seed (default 1)");
-  app.add_option("--robots", opt.robots, "robot names, an equal block of queries each (default sah_arm3,sah_tx90)")->delimiter(',');
+  app.add_option("--robots", opt.robots, "robot names, in turn by blocks of 32 scenes (default sah_arm3,sah_tx90)")->delimiter(',');
   app.add_option("--planners", opt.planners, "planners (default: all of them)")->delimiter(',');
   options::add_integer_option(app, "--max-checks", opt.max_checks, 1, std::numeric_limits<std::int64_t>::max(),
                               "each run's collision-check budget (default 3000)");
