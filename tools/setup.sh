@@ -14,6 +14,7 @@ packages=(
   nlohmann-json3-dev libcli11-dev libbenchmark-dev libqhull-dev
   libompl-dev  # optional for the build: handplan-ompl-bench (tools/ompl_bench/)
   pybind11-dev python3-dev python3-numpy  # optional: the Python module (tools/python/)
+  clang libfuzzer-14-dev  # the ASan + UBSan build with the libFuzzer targets (tests/fuzz/)
 )
 if [ "${1:-}" = "--browser" ]; then
   packages+=(chromium)  # the viewer's browser test (tests/viewer/)

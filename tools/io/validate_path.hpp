@@ -8,6 +8,8 @@
 // padding, so the real shapes stay clear. See docs/PLANNER.md.
 #pragma once
 
+#include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -26,16 +28,47 @@ inline constexpr double kValidateResolution = 0.002;
 // does not change it: a coarse planner must not make its check coarser.
 double default_validate_resolution(const RobotInfo& robot);
 
+// The most samples one validation takes (about a minute of checks): a finer
+// resolution is refused rather than run for hours or counted past a long.
+inline constexpr std::int64_t kMaxValidateSamples = 10'000'000;
+
 struct PathCheck {
   bool valid = true;
+  bool refused = false;      // not checked: the resolution needs more than kMaxValidateSamples (reason says how many)
   int bad_segment = -1;      // first segment (i -> i+1) with a bad sample
   double bad_t = 0.0;        // where on it (0..1)
+  int bad_dof = -1;          // for "out of range": the DOF, and its value (rad)
+  double bad_value = 0.0;
   std::string reason;        // "out of range: ...", "collision: a vs b (scene)"
-  long samples = 0;
+  std::int64_t samples = 0;
   Contact contact;           // the pair that collided (kind None for a range violation)
 };
 
+// The samples validate_path takes on `path` at `resolution` (every segment
+// cut so that no DOF moves more than `resolution` of its range per sample),
+// or -1 when that is more than kMaxValidateSamples, or the resolution is not
+// a positive finite number, or a waypoint is not finite.
+std::int64_t validate_sample_count(const RobotModel& robot, const std::vector<DofVector>& path, double resolution);
+
 PathCheck validate_path(const RobotModel& robot, const Scene& scene, const std::vector<DofVector>& path,
                         double resolution = kValidateResolution);
+
+// The same checker kept for many paths in one scene (the sweep, the fuzz
+// target): the unpadded robot and its collision world are set up once.
+class PathValidator {
+ public:
+  PathValidator(const RobotModel& robot, const Scene& scene);
+  PathValidator(const PathValidator&) = delete;
+  PathValidator& operator=(const PathValidator&) = delete;
+  // Another scene for the same robot (the world's self-pair proof is kept).
+  void set_scene(const Scene& scene);
+  PathCheck check(const std::vector<DofVector>& path, double resolution);
+
+ private:
+  std::unique_ptr<RobotModel> robot_;  // the robot with both paddings 0
+  std::unique_ptr<Scene> scene_;
+  std::unique_ptr<CollisionWorld> world_;
+  bool ready_ = false;
+};
 
 }  // namespace handplan::io
