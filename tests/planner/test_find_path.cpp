@@ -424,17 +424,17 @@ TEST_CASE("max_checks bounds the smoothing too: the path is returned as smoothed
     REQUIRE(unbounded_checks > bounded.params.max_checks);  // the smoothing would have gone on
     const Status st_pmd = pmd->plan(bounded, *result);
     CHECK(st_pmd == Status::Ok);
-    CHECK(result->collision_checks <= bounded.params.max_checks);
+    CHECK(result->collision_checks <= bounded.params.max_checks + kBatchLanes - 1);  // a batch is never split
     if (st_pmd == Status::Ok) expect_valid_path(s, pmd->checker().space(), *result);
     // The baselines may not find a path within the budget; when they do, the same holds.
     const Status st_prm = prm->plan(bounded, *result);
     if (st_prm == Status::Ok) {
-      CHECK(result->collision_checks <= bounded.params.max_checks);
+      CHECK(result->collision_checks <= bounded.params.max_checks + kBatchLanes - 1);  // a batch is never split
       expect_valid_path(s, prm->checker().space(), *result);
     }
     const Status st_rrt = rrt->plan(bounded, *result);
     if (st_rrt == Status::Ok) {
-      CHECK(result->collision_checks <= bounded.params.max_checks);
+      CHECK(result->collision_checks <= bounded.params.max_checks + kBatchLanes - 1);  // a batch is never split
       expect_valid_path(s, rrt->checker().space(), *result);
     }
   }

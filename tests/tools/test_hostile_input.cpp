@@ -13,6 +13,7 @@
 #include <string>
 
 #include "command.hpp"
+#include "handplan/config/capacities.hpp"
 #include "test_support.hpp"
 
 // In a namespace of its own: the suite is built in unity batches.
@@ -228,7 +229,8 @@ TEST_CASE("hostile input: smoothing stops at max_checks") {
   const Run r = run("plan " + write_json("smooth_budget.json", j) + " --json");
   CHECK(r.exit_code == 0);  // scenario 1's path is found in ~1200 checks; smoothing stops at the budget
   const auto result = nlohmann::json::parse(r.out);
-  CHECK(result["collision_checks"].get<long long>() <= 5000);
+  // Overrun by less than one batch of the batched checker (a batch is never split).
+  CHECK(result["collision_checks"].get<long long>() <= 5000 + handplan::kBatchLanes - 1);
 }
 
 TEST_CASE("hostile input: a number no double holds (1e309) is bad input in every file") {
