@@ -136,19 +136,11 @@ bool ConfigChecker::valid(const DofVector& x, Rejection* why, Contact* contact, 
     ++world_.checks;
     return reject(Rejection::HandSelf);
   }
-  bool free = false;
-  if (kind_ == CheckerKind::Batched) {
-    batch_.count = 1;
-    for (int d = 0; d < q_.size(); ++d) batch_.q[static_cast<std::size_t>(d)][0] = q_[d];
-    BatchResult r;
-    world_.batch_free(batch_, BatchMode::EveryLane, hand_self_known > 0 ? 1u : 0u, r);
-    free = (r.colliding & 1u) == 0u;
-    *c = r.contact[0];
-  } else {
-    world_.forward(q_, poses_);
-    ++world_.checks;
-    free = world_.poses_free(poses_, hand_self_known < 0, c, world_.within_ranges(q_));
-  }
+  // One configuration: the one-configuration check in both kinds (a batch of
+  // one costs more than it: docs/COLLISION.md, "Batched checks").
+  world_.forward(q_, poses_);
+  ++world_.checks;
+  const bool free = world_.poses_free(poses_, hand_self_known < 0, c, world_.within_ranges(q_));
   if (!free) {
     if (c->kind == ContactKind::Scene) return reject(Rejection::Scene);
     const RobotModel& r = space_.robot();

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <map>
 
 namespace handplan::svg {
@@ -49,7 +50,7 @@ const char* planner_colour(const std::string& planner, int index) {
 }
 
 LogAxis log_axis(const std::vector<double>& values) {
-  double mn = INFINITY, mx = -INFINITY;
+  double mn = std::numeric_limits<double>::infinity(), mx = -std::numeric_limits<double>::infinity();
   for (double v : values) {
     if (std::isfinite(v) && v > 0) {
       mn = std::min(mn, v);

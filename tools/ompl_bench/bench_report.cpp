@@ -114,14 +114,14 @@ void print_table(std::ostream& out, const nlohmann::json& rows, bool header) {
     }
   };
   if (header) {
-    out << std::left << std::setw(18) << "scenario" << std::setw(16) << "planner" << std::right << std::setw(5) << "runs"
+    out << std::left << std::setw(18) << "scenario" << std::setw(25) << "planner" << std::right << std::setw(5) << "runs"
         << std::setw(8) << "success" << std::setw(11) << "median ms" << std::setw(10) << "p95 ms" << std::setw(9)
         << "cpu ms" << std::setw(9) << "checks" << std::setw(8) << "nodes" << std::setw(8) << "length" << std::setw(9)
         << "nat mean" << std::setw(8) << "nat max" << std::setw(12) << "pmd/x time" << std::setw(11) << "pmd/x cpu" << std::setw(14) << "pmd/x checks"
         << "\n";
   }
   for (const auto& row : rows) {
-    out << std::left << std::setw(18) << row.at("scenario").get<std::string>() << std::setw(16)
+    out << std::left << std::setw(18) << row.at("scenario").get<std::string>() << std::setw(25)
         << row.at("planner").get<std::string>() << std::right << std::setw(5) << row.at("runs").get<int>();
     num(row_number(row, "success_rate"), 8, 2);
     num(row_number(row, "median_us") / 1000.0, 11, 2);

@@ -40,8 +40,9 @@ constexpr int kExitBadInput = 2;
 
 struct Options {
   std::vector<std::string> scenarios;
-  std::vector<std::string> planners{"pmd",      "prm",          "rrtc",           "ompl-prm",
-                                    "ompl-lazyprm", "ompl-rrtconnect", "ompl-kpiece"};
+  std::vector<std::string> planners{"pmd",          "prm",          "rrtc",           "ompl-prm",
+                                    "ompl-lazyprm", "ompl-rrtconnect", "ompl-rrtconnect-batched", "ompl-kpiece"};
+  std::string checker = "batched";  // planner.checker for every run (both kinds in one process: run twice)
   int runs = 20;
   std::uint64_t seed = 1;
   bool json = false;
@@ -122,14 +123,22 @@ std::string method_text(const Options& opt, const hp::io::ScenarioFile& s) {
     << " / sqrt(" << n << "))\n"
     << "OMPL time limit " << opt.time_limit_s << " s per query; shortcutting: "
     << (p.smoothing ? std::to_string(p.smoothing_attempts) : std::string("0")) << " attempts\n"
+    << "collision check: " << opt.checker << " (planner.checker; OMPL's rows: the one-configuration check per "
+    << "point, ompl-rrtconnect-batched: handplan's edge check)\n"
     << "handplan planners: lazy edges, the scenario's planner block, seeds " << opt.seed << ".."
     << opt.seed + static_cast<std::uint64_t>(opt.runs) - 1 << "\n";
   return m.str();
 }
 
+hp::CheckerKind checker_kind(const std::string& name) {
+  return name == "reference" ? hp::CheckerKind::Reference : hp::CheckerKind::Batched;
+}
+
 ob::RunRecord run_handplan(const hp::io::ScenarioFile& s, const std::string& planner, std::uint64_t seed,
-                           int* exit_code, const std::string& view_file, const std::string& three_dir) {
+                           int* exit_code, const std::string& view_file, const std::string& three_dir,
+                           hp::CheckerKind checker) {
   hp::PlannerParams params = s.params;
+  params.checker = checker;
   params.seed = seed;
   params.mode = hp::EdgeMode::Lazy;  // `handplan bench`'s default mode
   const double cpu0 = process_cpu_us();
@@ -176,7 +185,8 @@ ob::RunRecord run_ompl(const hp::io::ScenarioFile& s, const std::string& planner
                        const Options& opt) {
   ob::OmplSettings settings;
   settings.time_limit_s = opt.time_limit_s;
-  const hp::PlannerParams params = s.params;
+  hp::PlannerParams params = s.params;
+  params.checker = checker_kind(opt.checker);
   const auto t0 = std::chrono::steady_clock::now();
   const ob::ChildResult child = ob::run_in_child(
       [&] { return ob::to_json(ob::run_ompl_query(s, params, planner, seed, settings)).dump(); },
@@ -215,7 +225,7 @@ void print_threads(std::ostream& out, const nlohmann::json& rows) {
     const double wall = ob::number_or_nan(row.at("median_us")) / 1000.0;
     const double cpu = ob::number_or_nan(row.at("median_cpu_us")) / 1000.0;
     const double main_cpu = ob::number_or_nan(row.at("median_thread_cpu_us")) / 1000.0;
-    out << "  " << std::left << std::setw(18) << row.at("scenario").get<std::string>() << std::setw(16) << planner
+    out << "  " << std::left << std::setw(18) << row.at("scenario").get<std::string>() << std::setw(25) << planner
         << std::right << std::fixed << std::setprecision(2) << "median wall " << wall << " ms, CPU " << cpu
         << " ms (all threads), " << main_cpu << " ms (planning thread)\n";
   }
@@ -225,7 +235,7 @@ int run(const Options& opt) {
   for (const auto& p : opt.planners) {
     if (!hp::io::known_planner(p) && !ob::is_ompl_planner(p)) {
       std::cerr << "handplan-ompl-bench: --planners: expected names from " << hp::io::planner_names()
-                << ", ompl-prm, ompl-lazyprm, ompl-rrtconnect, ompl-kpiece; got '" << p << "'\n";
+                << ", ompl-prm, ompl-lazyprm, ompl-rrtconnect, ompl-rrtconnect-batched, ompl-kpiece; got '" << p << "'\n";
       return kExitBadInput;
     }
   }
@@ -272,7 +282,7 @@ int run(const Options& opt) {
         const std::uint64_t seed = opt.seed + static_cast<std::uint64_t>(i);
         if (hp::io::known_planner(planner)) {
           int code = kExitOk;
-          pr.runs.push_back(run_handplan(s, planner, seed, &code, view_pending ? opt.view_run : "", three_dir));
+          pr.runs.push_back(run_handplan(s, planner, seed, &code, view_pending ? opt.view_run : "", three_dir, checker_kind(opt.checker)));
           view_pending = false;
           if (code != kExitOk) return code;
         } else {
@@ -339,6 +349,9 @@ int main(int argc, char** argv) {
   app.add_option("--csv", opt.csv, "CSV of every run");
   app.add_option("--time-limit", opt.time_limit_s, "OMPL: seconds per query")->check(CLI::PositiveNumber);
   app.add_option("--planners", opt.planners, "Planners to run")->delimiter(',');
+  app.add_option("--checker", opt.checker,
+                 "The collision check of every run: batched (the SIMD batch check, the default) or reference")
+      ->check(CLI::IsMember({"batched", "reference"}));
   app.add_option("--plot", opt.plot, "SVG plot of the summary table (median time with p95 whiskers, checks)");
   app.add_option("--view-run", opt.view_run,
                  "The viewer's page (handplan view) of the first run of the first of handplan's planners in --planners");

@@ -9,6 +9,7 @@
 #include <mutex>
 #include <stdexcept>
 
+#include <ompl/base/MotionValidator.h>
 #include <ompl/base/PlannerData.h>
 #include <ompl/base/PlannerStatus.h>
 #include <ompl/base/PlannerTerminationCondition.h>
@@ -65,10 +66,55 @@ class CheckerValidity final : public ob::StateValidityChecker {
   mutable DofVector x_;
 };
 
+// handplan's edge check behind OMPL's MotionValidator: the segment's end,
+// then its bisection points (the order of OMPL's DiscreteMotionValidator and
+// of handplan's local planner), handed to ConfigChecker::valid_batch a batch
+// at a time: raked through the batched checker (or one at a time with the
+// reference one). Every configuration evaluated is counted.
+class BatchedMotionValidator final : public ob::MotionValidator {
+ public:
+  BatchedMotionValidator(const ob::SpaceInformationPtr& si, ConfigChecker& checker, int dims, double resolution)
+      : ob::MotionValidator(si), checker_(checker), dims_(dims), resolution_(resolution) {}
+
+  bool checkMotion(const ob::State* s1, const ob::State* s2) const override {
+    to_vector(s1, from_);
+    to_vector(s2, to_);
+    LocalPlanner<handplan::CheckerValidity> local(handplan::CheckerValidity{&checker_}, resolution_);
+    const bool ok = local.check_segment(from_, to_, true);
+    calls_ += local.checks();
+    ok ? ++valid_ : ++invalid_;
+    return ok;
+  }
+  // The last valid state is not searched for: on a blocked motion, the start.
+  bool checkMotion(const ob::State* s1, const ob::State* s2, std::pair<ob::State*, double>& last_valid) const override {
+    const bool ok = checkMotion(s1, s2);
+    if (!ok) {
+      if (last_valid.first != nullptr) si_->copyState(last_valid.first, s1);
+      last_valid.second = 0.0;
+    }
+    return ok;
+  }
+
+  std::int64_t calls() const { return calls_; }
+
+ private:
+  void to_vector(const ob::State* state, DofVector& x) const {
+    const auto* values = state->as<ob::RealVectorStateSpace::StateType>()->values;
+    x.resize(dims_);
+    for (int i = 0; i < dims_; ++i) x[i] = values[i];
+  }
+
+  ConfigChecker& checker_;
+  int dims_;
+  double resolution_;
+  mutable DofVector from_, to_;
+  mutable std::int64_t calls_ = 0;
+};
+
 ob::PlannerPtr make_planner(const std::string& name, const ob::SpaceInformationPtr& si) {
   if (name == "ompl-prm") return std::make_shared<og::PRM>(si);
   if (name == "ompl-lazyprm") return std::make_shared<og::LazyPRM>(si);
-  if (name == "ompl-rrtconnect") return std::make_shared<og::RRTConnect>(si);
+  if (name == "ompl-rrtconnect" || name == "ompl-rrtconnect-batched") return std::make_shared<og::RRTConnect>(si);
   if (name == "ompl-kpiece") return std::make_shared<og::KPIECE1>(si);
   throw std::invalid_argument("unknown OMPL planner '" + name + "'");
 }
@@ -95,7 +141,8 @@ double us_between(std::chrono::steady_clock::time_point a, std::chrono::steady_c
 }  // namespace
 
 const std::vector<std::string>& ompl_planner_names() {
-  static const std::vector<std::string> names{"ompl-prm", "ompl-lazyprm", "ompl-rrtconnect", "ompl-kpiece"};
+  static const std::vector<std::string> names{"ompl-prm", "ompl-lazyprm", "ompl-rrtconnect", "ompl-rrtconnect-batched",
+                                              "ompl-kpiece"};
   return names;
 }
 
@@ -135,6 +182,7 @@ RunRecord run_ompl_query(const io::ScenarioFile& s, const PlannerParams& params,
 
   auto checker = std::make_unique<ConfigChecker>();
   if (checker->init(s.robot.get(), s.scene.get()) != Status::Ok) throw std::runtime_error("ConfigChecker::init failed");
+  checker->use(params.checker);
   // The same front door as handplan's planners (start and goal into planning
   // coordinates, both checked); its checks are not counted here, OMPL checks
   // start and goal again inside solve().
@@ -158,6 +206,11 @@ RunRecord run_ompl_query(const io::ScenarioFile& s, const PlannerParams& params,
   auto validity = std::make_shared<CheckerValidity>(si, *checker, dims);
   ss.setStateValidityChecker(validity);
   si->setStateValidityCheckingResolution(params.edge_resolution / space->getMaximumExtent());
+  std::shared_ptr<BatchedMotionValidator> motions;
+  if (planner == "ompl-rrtconnect-batched") {
+    motions = std::make_shared<BatchedMotionValidator>(si, *checker, dims, params.edge_resolution);
+    si->setMotionValidator(motions);
+  }
   ob::ScopedState<> start(space), goal(space);
   for (int i = 0; i < dims; ++i) {
     start[static_cast<unsigned int>(i)] = x_start[i];
@@ -186,7 +239,7 @@ RunRecord run_ompl_query(const io::ScenarioFile& s, const PlannerParams& params,
   rec.simplify_us = us_between(t_solved, t1);
   rec.cpu_us = c1.process_us - c0.process_us;
   rec.main_cpu_us = c1.thread_us - c0.thread_us;
-  rec.checks = validity->calls();
+  rec.checks = validity->calls() + (motions != nullptr ? motions->calls() : 0);
   rec.status = status.asString();
   rec.status_enum = static_cast<int>(ob::PlannerStatus::StatusType(status));
   rec.solved = exact;

@@ -13,6 +13,12 @@
 // s = PlannerParams::edge_resolution in the same Euclidean metric as
 // handplan's local planner (0.01 by default; fraction 0.01 / sqrt(14) =
 // 0.002673 for sah_arm3). Both check the motion's end first, then bisect.
+// ompl-rrtconnect-batched: OMPL's RRTConnect with a MotionValidator that
+// checks each motion as handplan's local planner does (the end, then the
+// bisection points), through ConfigChecker::valid_batch: raked through the
+// batched checker. The other rows use OMPL's DiscreteMotionValidator, one
+// StateValidityChecker call per point: handplan's fastest one-configuration
+// check (ConfigChecker::valid).
 // Simplification: ompl::geometric::PathSimplifier::shortcutPath with
 // PlannerParams::smoothing_attempts (5) attempts, range ratio 1 (any two
 // points of the path), as handplan's shortcut smoothing draws two points
@@ -34,7 +40,7 @@ struct OmplSettings {
   bool simplify = true;        // shortcut a found path (PlannerParams::smoothing decides for handplan's)
 };
 
-// ompl-prm, ompl-lazyprm, ompl-rrtconnect, ompl-kpiece.
+// ompl-prm, ompl-lazyprm, ompl-rrtconnect, ompl-rrtconnect-batched, ompl-kpiece.
 const std::vector<std::string>& ompl_planner_names();
 bool is_ompl_planner(const std::string& name);
 

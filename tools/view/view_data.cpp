@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <limits>
 #include <memory>
 
 #include "handplan/geometry/kinematics.hpp"
@@ -214,7 +215,7 @@ nlohmann::json view_data(const ViewRequest& req) {
   out["duration"] = rounded(timing.duration());
   out["colours"] = {{"robot", kRobotColour}, {"contact", kContactColour}};
 
-  Vec3 lo = Vec3::Constant(INFINITY), hi = Vec3::Constant(-INFINITY);
+  Vec3 lo = Vec3::Constant(std::numeric_limits<double>::infinity()), hi = Vec3::Constant(-std::numeric_limits<double>::infinity());
   auto reach = [&](const Pose& p, const Shape& sh) {
     for (const Vec3& v : hull_points(sh)) {
       lo = lo.cwiseMin(p.apply(v));

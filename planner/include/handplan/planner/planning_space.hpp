@@ -70,7 +70,9 @@ class ConfigChecker {
   void use(CheckerKind kind) noexcept { kind_ = kind; }
   CheckerKind kind() const noexcept { return kind_; }
 
-  // hand_self_known: -1 compute, 0 known colliding, 1 known free.
+  // One configuration (the one-configuration check, whatever the kind: a
+  // batch of one costs more). hand_self_known: -1 compute, 0 known
+  // colliding, 1 known free.
   bool valid(const DofVector& x, Rejection* why = nullptr, Contact* contact = nullptr,
              int hand_self_known = -1) noexcept;
   // n configurations (n > 0) in the order given, for an edge: with the
