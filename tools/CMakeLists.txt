@@ -21,11 +21,17 @@ add_library(handplan_options STATIC ${CMAKE_CURRENT_SOURCE_DIR}/options/range_op
 target_include_directories(handplan_options PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/options)
 target_link_libraries(handplan_options PUBLIC handplan_io CLI11::CLI11)
 handplan_strict_warnings(handplan_options)
+# The importers (tools/import/, optional: their libraries from Debian).
+add_subdirectory(import)
 
 # The handplan command.
 file(GLOB _cli_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 add_executable(handplan ${_cli_srcs})
 target_link_libraries(handplan PRIVATE handplan_io handplan_options handplan_view CLI11::CLI11)
+if(TARGET handplan_import)
+  target_link_libraries(handplan PRIVATE handplan_import)
+  target_compile_definitions(handplan PRIVATE HANDPLAN_HAVE_IMPORT=1)
+endif()
 target_compile_definitions(handplan PRIVATE HANDPLAN_CLI_VERSION="${PROJECT_VERSION}" HANDPLAN_CLI_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
 handplan_strict_warnings(handplan)
 install(TARGETS handplan RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

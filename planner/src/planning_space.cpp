@@ -8,6 +8,7 @@ bool PlanningSpace::to_joints(const DofVector& x, DofVector& q) const noexcept {
   const RobotModel& r = *robot_;
   q.resize(r.dof_count);
   for (int i = 0; i < r.arm_dofs; ++i) q[i] = denormalize(r.dofs[static_cast<std::size_t>(i)], x[i]);
+  if (r.hand_dofs == 0) return true;  // an arm-only robot: no hand coordinates
   HandVector hand;
   hand_normalized(x, hand);
   bool inside = true;
@@ -43,6 +44,7 @@ Status PlanningSpace::from_joints(const DofVector& q, DofVector& x, int* bad_dof
   }
   x.resize(dims());
   for (int i = 0; i < r.arm_dofs; ++i) x[i] = normalize(r.dofs[static_cast<std::size_t>(i)], q[i]);
+  if (r.hand_dofs == 0) return Status::Ok;
   HandVector hand;
   for (int d = 0; d < kHandDofs; ++d) hand[d] = normalize(r.dofs[static_cast<std::size_t>(r.arm_dofs + d)], q[r.arm_dofs + d]);
   PmdVector glove;
@@ -59,6 +61,7 @@ Status PlanningSpace::from_joints(const DofVector& q, DofVector& x, int* bad_dof
 double PlanningSpace::joint_distance(const DofVector& a, const DofVector& b) const noexcept {
   const int n = robot_->arm_dofs;
   double sum = (a.head(n) - b.head(n)).squaredNorm();
+  if (robot_->hand_dofs == 0) return std::sqrt(sum);
   HandVector ha, hb;
   hand_normalized(a, ha);
   hand_normalized(b, hb);

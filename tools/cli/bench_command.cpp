@@ -89,6 +89,10 @@ int run_bench(BenchOptions opt) {
                   << io::printable(planner) << "\n";
         return kExitBadInput;
       }
+      if (const std::string refusal = io::planner_refusal(s, planner); !refusal.empty()) {
+        std::cerr << "handplan bench: " << file << ": --planners " << planner << ": " << refusal << "\n";
+        return kExitBadInput;
+      }
       for (const auto& mode : opt.modes) {
         std::vector<double> times, nodes, checks, lengths, dims;
         io::NaturalnessTally naturalness;  // hand postures vs the PMD 1-2 plane (naturalness.hpp)

@@ -25,6 +25,8 @@ void add_view_command(CLI::App& app);
 inline int exit_for_load_error(const io::LoadError& e) {
   return dynamic_cast<const io::CapacityError*>(&e) != nullptr ? kExitCapacity : kExitBadInput;
 }
+// import-urdf and import-moveit (tools/import/, where built).
+void add_import_commands(CLI::App& app);
 
 void set_exit_code(int code);
 int exit_code();

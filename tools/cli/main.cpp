@@ -37,6 +37,9 @@ int main(int argc, char** argv) {
   handplan::cli::add_bench_command(app);
   handplan::cli::add_validate_command(app);
   handplan::cli::add_view_command(app);
+#ifdef HANDPLAN_HAVE_IMPORT
+  handplan::cli::add_import_commands(app);
+#endif
   if (unknown_subcommand(app, argc, argv)) return handplan::cli::kExitBadInput;
   int code = 0;
   try {

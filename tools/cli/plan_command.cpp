@@ -68,6 +68,10 @@ int run_plan(const PlanOptions& opt) {
     std::cerr << "handplan plan: --planner: expected one of " << io::planner_names() << ", got '" << opt.planner << "'\n";
     return kExitBadInput;
   }
+  if (const std::string refusal = io::planner_refusal(s, opt.planner); !refusal.empty()) {
+    std::cerr << "handplan plan: " << s.path << ": --planner " << opt.planner << ": " << refusal << "\n";
+    return kExitBadInput;
+  }
   PlannerParams params = s.params;
   if (!opt.mode.empty()) params.mode = opt.mode == "paper" ? EdgeMode::Paper : EdgeMode::Lazy;
   if (opt.seed_given) params.seed = static_cast<std::uint64_t>(opt.seed);

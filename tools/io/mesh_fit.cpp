@@ -900,6 +900,88 @@ ReducedHull reduce_hull(const std::vector<Vec3>& points, int max_vertices, doubl
 
 // ---- capsules -----------------------------------------------------------------------
 
+ContainedHull contain_points(const std::vector<Vec3>& points, const std::vector<Vec3>& reduced, double quantum) {
+  const Polytope base = convex_hull(reduced);
+  const std::size_t n = base.vertices.size();
+  // Unit face normals and, per vertex, the faces at it.
+  std::vector<Vec3> normal(base.faces.size());
+  std::vector<double> offset(base.faces.size());
+  std::vector<std::vector<std::size_t>> faces_at(n);
+  for (std::size_t f = 0; f < base.faces.size(); ++f) {
+    const auto& t = base.faces[f];
+    const Vec3& a = base.vertices[static_cast<std::size_t>(t[0])];
+    normal[f] = (base.vertices[static_cast<std::size_t>(t[1])] - a).cross(base.vertices[static_cast<std::size_t>(t[2])] - a).normalized();
+    offset[f] = normal[f].dot(a);
+    for (int k = 0; k < 3; ++k) faces_at[static_cast<std::size_t>(t[static_cast<std::size_t>(k)])].push_back(f);
+  }
+  // Vertex directions: the mean normal of the faces at the vertex, scaled so
+  // that each of those faces moves out by at least 1 per unit of t.
+  std::vector<Vec3> dir(n, Vec3::Zero());
+  for (std::size_t i = 0; i < n; ++i) {
+    Vec3 u = Vec3::Zero();
+    for (std::size_t f : faces_at[i]) u += normal[f];
+    u.normalize();
+    double least = 1.0;
+    for (std::size_t f : faces_at[i]) least = std::min(least, normal[f].dot(u));
+    dir[i] = u / std::max(least, 0.2);
+  }
+  // The first t: the largest excess of a point over a face plane (a lower bound).
+  double t = quantum;
+  for (const Vec3& p : points) {
+    for (std::size_t f = 0; f < normal.size(); ++f) t = std::max(t, normal[f].dot(p) - offset[f]);
+  }
+  // Containing the points' own hull's vertices is containing every point.
+  const Polytope own_hull = convex_hull(points);
+  const std::vector<Vec3>& must = own_hull.vertices;
+  const PreparedHull own(own_hull);
+  std::vector<double> ti(n);
+  auto grown_at = [&](const std::vector<double>& offsets) {
+    std::vector<Vec3> g;
+    for (std::size_t i = 0; i < n; ++i) g.push_back(snap(base.vertices[i] + (offsets[i] + 2.0 * quantum) * dir[i], quantum));
+    return g;
+  };
+  auto contains = [&](const std::vector<double>& offsets) {
+    return max_plane_violation(convex_hull(grown_at(offsets)), must) <= 0.0;
+  };
+  bool found = false;
+  for (int round = 0; round < 200 && !found; ++round, t *= 1.1) {
+    std::fill(ti.begin(), ti.end(), t);
+    found = contains(ti);
+  }
+  if (!found) fail("fit: no containing hull found within 200 rounds");
+  // Then each vertex, farthest out first, back in as far as containment allows
+  // (bisection of its own offset): the margin is set by the worst vertex.
+  for (int pass = 0; pass < 2; ++pass) {
+    const std::vector<Vec3> now = grown_at(ti);
+    std::vector<std::size_t> order(n);
+    for (std::size_t i = 0; i < n; ++i) order[i] = i;
+    std::vector<double> reach(n);
+    for (std::size_t i = 0; i < n; ++i) reach[i] = own.distance(now[i]);
+    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return reach[a] > reach[b]; });
+    for (std::size_t i : order) {
+      double lo = 0.0, hi = ti[i];
+      for (int step = 0; step < 10; ++step) {
+        const double mid = 0.5 * (lo + hi);
+        std::vector<double> trial = ti;
+        trial[i] = mid;
+        if (contains(trial)) {
+          hi = mid;
+        } else {
+          lo = mid;
+        }
+      }
+      ti[i] = hi;
+    }
+  }
+  ContainedHull out;
+  const Polytope hull = convex_hull(grown_at(ti));
+  if (max_plane_violation(hull, points) > 0.0) fail("fit: a point outside the containing hull");
+  out.vertices = hull.vertices;
+  out.offset = *std::max_element(ti.begin(), ti.end());
+  out.margin = own.max_distance(out.vertices);
+  return out;
+}
+
 double point_segment_distance(const Vec3& q, const Vec3& a, const Vec3& b) {
   const Vec3 ab = b - a;
   const double len2 = ab.squaredNorm();
@@ -1162,10 +1244,17 @@ MeshFit fit_mesh(const Mesh& mesh, const FitOptions& options) {
       out.notes.push_back(line);
     }
     FittedPiece piece;
-    for (const Vec3& v : red.vertices) piece.vertices.push_back(snap(v, options.quantum));
+    if (options.contain) {
+      const ContainedHull grown = contain_points(part.vertices, red.vertices, options.quantum);
+      piece.vertices = grown.vertices;
+      piece.margin = grown.margin;
+    } else {
+      for (const Vec3& v : red.vertices) piece.vertices.push_back(snap(v, options.quantum));
+    }
     const Polytope reduced = convex_hull(piece.vertices);
     piece.max_outside = max_distance_outside(reduced, part.vertices);
     if (piece.max_outside > options.tolerance) fail("fit: tolerance lost in snapping to the output grid");
+    if (options.contain && max_plane_violation(reduced, part.vertices) > 0.0) fail("fit: a point outside the containing hull");
     Capsule cap = bounding_capsule(piece.vertices, options.axis_hints);
     cap.p0 = snap(cap.p0, options.quantum);
     cap.p1 = snap(cap.p1, options.quantum);

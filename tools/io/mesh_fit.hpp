@@ -90,6 +90,18 @@ struct ReducedHull {
 // budget).
 ReducedHull reduce_hull(const std::vector<Vec3>& points, int max_vertices, double tolerance, bool exchange = true);
 
+// Containing hull: `vertices` (at most as many as the reduced hull's) whose
+// hull holds every one of `points`, made by moving each vertex of the reduced
+// hull outward along its vertex normal (scaled so that every face at it moves
+// out by at least t), t grown from the points' largest plane excess until
+// none is outside (exact plane tests, after snapping to `quantum`).
+struct ContainedHull {
+  std::vector<Vec3> vertices;
+  double margin = 0.0;       // m: how far the hull reaches beyond the points' own convex hull (exact, at its vertices)
+  double offset = 0.0;       // m: the final t
+};
+ContainedHull contain_points(const std::vector<Vec3>& points, const std::vector<Vec3>& reduced, double quantum);
+
 // ---- capsules -----------------------------------------------------------------
 
 struct Capsule {
@@ -149,12 +161,18 @@ struct FitOptions {
   double min_split_gain = 0.25;   // split a piece when that saves this fraction of its hull volume
   double quantum = 1e-6;          // output grid (m): vertices snapped, radii rounded up
   std::vector<Vec3> axis_hints;   // extra candidate capsule axes (e.g. the link's axis)
+  // false: the reduced hull is inscribed (a subset of the mesh's hull
+  // vertices; mesh points up to `tolerance` outside it). true: it is then
+  // grown to contain every mesh point (contain_points), by a margin reported
+  // per piece.
+  bool contain = false;
 };
 
 struct FittedPiece {
   std::vector<Vec3> vertices;  // reduced hull, snapped to the quantum
   Capsule capsule;             // holds `vertices` (checked after rounding)
-  double max_outside = 0.0;    // m, exact, over this piece's input points
+  double max_outside = 0.0;    // m, exact, over this piece's input points (0 with FitOptions::contain)
+  double margin = 0.0;         // m, FitOptions::contain: how far the hull reaches beyond the points' hull
   int input_vertices = 0;      // mesh vertices (plus clipping points) of the piece
   int hull_vertices = 0;       // vertices of the piece's full convex hull
   double hull_volume = 0.0;    // m^3, full hull

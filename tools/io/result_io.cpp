@@ -31,19 +31,25 @@ nlohmann::json result_json(const ScenarioFile& s, const CollisionWorld& world, c
     if (i == 0 || i + 1 == r.path.size()) {
       const GivenConfig& g = i == 0 ? s.start : s.goal;
       wp["arm"] = g.arm;
-      wp["hand"] = g.hand;
+      if (s.robot->hand_dofs > 0) wp["hand"] = g.hand;
     } else {
       DofVector q;
       space.to_joints(r.path[i], q);
       std::vector<double> arm, hand;
       for (int d = 0; d < s.robot->arm_dofs; ++d) arm.push_back(q[d] * f);
-      for (int d = 0; d < kHandDofs; ++d) hand.push_back(q[s.robot->arm_dofs + d] * f);
+      for (int d = 0; d < s.robot->hand_dofs; ++d) hand.push_back(q[s.robot->arm_dofs + d] * f);
       wp["arm"] = arm;
-      wp["hand"] = hand;
+      if (s.robot->hand_dofs > 0) wp["hand"] = hand;
     }
     path.push_back(wp);
   }
   out["path"] = path;
+  // The DOF names of a waypoint's values, in order: "arm" then "hand".
+  nlohmann::json arm_names = nlohmann::json::array(), hand_names = nlohmann::json::array();
+  for (int d = 0; d < s.robot->dof_count; ++d) {
+    (d < s.robot->arm_dofs ? arm_names : hand_names).push_back(s.robot->dofs[static_cast<std::size_t>(d)].name.c_str());
+  }
+  out["joints"] = {{"arm", arm_names}, {"hand", hand_names}};
 
   nlohmann::json dims = nlohmann::json::array();
   for (int j = 0; j < r.dims_tried; ++j) {
@@ -88,14 +94,22 @@ std::vector<DofVector> result_path_from_json(const nlohmann::json& doc, const st
   const auto& path = doc["path"];
   for (std::size_t i = 0; i < path.size(); ++i) {
     const std::string where = "path[" + std::to_string(i) + "]";
-    if (!path[i].is_object() || !path[i].contains("arm") || !path[i].contains("hand")) {
-      throw LoadError(file + ": key '" + where + "': expected {\"arm\": [...], \"hand\": [...]}");
+    // An arm-only robot's waypoints have no "hand" (or an empty one).
+    const bool hand_needed = s.robot->hand_dofs > 0;
+    if (!path[i].is_object() || !path[i].contains("arm") || (hand_needed && !path[i].contains("hand"))) {
+      throw LoadError(file + ": key '" + where + "': expected {\"arm\": [...]" +
+                      (hand_needed ? ", \"hand\": [...]}" : "}"));
     }
     const auto arm = as_numbers(path[i]["arm"], file, where + ".arm", static_cast<std::size_t>(s.robot->arm_dofs));
-    const auto hand = as_numbers(path[i]["hand"], file, where + ".hand", static_cast<std::size_t>(kHandDofs));
+    std::vector<double> hand;
+    if (hand_needed) {
+      hand = as_numbers(path[i]["hand"], file, where + ".hand", static_cast<std::size_t>(s.robot->hand_dofs));
+    } else if (path[i].contains("hand") && !(path[i]["hand"].is_array() && path[i]["hand"].empty())) {
+      throw LoadError(file + ": key '" + where + ".hand': expected no hand values (the robot has no hand DOF)");
+    }
     DofVector q(s.robot->dof_count);
     for (int d = 0; d < s.robot->arm_dofs; ++d) q[d] = arm[static_cast<std::size_t>(d)] * to_rad;
-    for (int d = 0; d < kHandDofs; ++d) q[s.robot->arm_dofs + d] = hand[static_cast<std::size_t>(d)] * to_rad;
+    for (int d = 0; d < s.robot->hand_dofs; ++d) q[s.robot->arm_dofs + d] = hand[static_cast<std::size_t>(d)] * to_rad;
     out.push_back(q);
   }
   return out;

@@ -45,7 +45,8 @@ void check_count(JsonObject& top, const std::string& key, const nlohmann::json& 
 
 // A capsule bound must hold its piece: the broad phase skips a pair whose
 // capsules are apart, so a vertex outside would hide real collisions.
-void check_bound_holds(const RobotShape& rs, const std::string& file, const std::string& where) {
+void check_bound_holds(const RobotShape& rs, const std::string& file, const std::string& where,
+                       const char* key = "capsule") {
   const Vec3 d = rs.bound_p1 - rs.bound_p0;
   for (int v = 0; v < rs.shape.vertex_count; ++v) {
     const Vec3& p = rs.shape.vertices[static_cast<std::size_t>(v)];
@@ -53,7 +54,7 @@ void check_bound_holds(const RobotShape& rs, const std::string& file, const std:
     const double t = len2 > 0.0 ? std::clamp((p - rs.bound_p0).dot(d) / len2, 0.0, 1.0) : 0.0;
     const double dist = (p - (rs.bound_p0 + t * d)).norm();
     if (dist > rs.bound_radius + 1e-9) {
-      throw LoadError(file + ": key '" + where + ".capsule': expected a capsule that holds every vertex; vertex " +
+      throw LoadError(file + ": key '" + where + "." + key + "': expected a capsule that holds every vertex; vertex " +
                       std::to_string(v) + " lies " + std::to_string((dist - rs.bound_radius) * 1e3) + " mm outside");
     }
   }
@@ -201,6 +202,9 @@ std::unique_ptr<RobotModel> robot_from_json(const nlohmann::json& doc, const std
     if (!(range[0] < range[1])) d.fail("range", "[lower, upper] with lower < upper");
     m.lower = range[0] * to_rad;
     m.upper = range[1] * to_rad;
+    // The joint's URDF name, where the robot was imported and it had to be shortened.
+    const std::string urdf = d.string_or("urdf", "");
+    info.dof_urdf_names.push_back(urdf.empty() ? std::string(m.name.c_str()) : urdf);
     d.reject_unknown_keys();
   }
   const std::int64_t arm_dofs = top.integer("arm_dofs", 0, std::numeric_limits<std::int64_t>::max());
@@ -209,12 +213,18 @@ std::unique_ptr<RobotModel> robot_from_json(const nlohmann::json& doc, const std
                                       std::to_string(arm_dofs));
   }
   robot->arm_dofs = static_cast<int>(arm_dofs);
-  if (robot->dof_count - robot->arm_dofs != kHandDofs) {
-    top.fail("arm_dofs", "the number of leading arm DOF, followed by exactly " + std::to_string(kHandDofs) +
-                             " hand DOF (" + std::to_string(robot->dof_count) + " DOF in 'dofs')");
+  // The SAH's 13 DOF, or none (an arm-only robot, its gripper fixed).
+  const std::int64_t hand_dofs = top.integer_or("hand_dofs", 0, kHandDofs, kHandDofs);
+  if (hand_dofs != 0 && hand_dofs != kHandDofs) {
+    top.fail("hand_dofs", std::to_string(kHandDofs) + " (the SAH, the default) or 0 (an arm-only robot)");
+  }
+  robot->hand_dofs = static_cast<int>(hand_dofs);
+  if (robot->dof_count - robot->arm_dofs != robot->hand_dofs) {
+    top.fail("arm_dofs", "the number of leading arm DOF, followed by exactly " + std::to_string(robot->hand_dofs) +
+                             " hand DOF (hand_dofs; " + std::to_string(robot->dof_count) + " DOF in 'dofs')");
   }
   // Every tool reads the last 13 DOF as the SAH's, in docs/FORMATS.md's order.
-  for (int i = 0; i < kHandDofs; ++i) {
+  for (int i = 0; i < robot->hand_dofs; ++i) {
     const char* expected = hal::hand_dof_name(i);
     if (std::string(robot->dofs[static_cast<std::size_t>(robot->arm_dofs + i)].name.c_str()) != expected) {
       top.fail("dofs[" + std::to_string(robot->arm_dofs + i) + "].name",
@@ -234,6 +244,8 @@ std::unique_ptr<RobotModel> robot_from_json(const nlohmann::json& doc, const std
     set_name(m.name, f.string("name"), f, "name");
     if (find_frame(*robot, m.name.c_str()) != static_cast<int>(i)) f.fail("name", "a name no other frame has");
     info.kautham_frame_names.push_back(f.string_or("kautham", ""));
+    const std::string urdf = f.string_or("urdf", "");
+    info.frame_urdf_names.push_back(urdf.empty() ? std::string(m.name.c_str()) : urdf);
     if (const auto* parent = f.find("parent"); parent != nullptr && !parent->is_null()) {
       if (!parent->is_string()) f.fail("parent", "the name of an earlier frame");
       m.parent = find_frame(*robot, parent->get<std::string>().c_str());
@@ -241,6 +253,36 @@ std::unique_ptr<RobotModel> robot_from_json(const nlohmann::json& doc, const std
         f.fail("parent", "the name of an earlier frame (parents come first); '" + parent->get<std::string>() +
                              "' is not one");
       }
+    }
+    if (f.has("joint") && (f.has("pre") || f.has("dh"))) {
+      f.fail("joint", "either a general joint (\"joint\") or a DH frame (\"pre\", \"dh\"), not both");
+    }
+    if (f.has("joint")) {
+      // A general joint (URDF's): origin = Trans(xyz) * Rot(rpy), then the
+      // motion along `axis` (frame_local_pose in geometry/kinematics).
+      JsonObject joint = f.object("joint");
+      m.kind = FrameKind::Joint;
+      const std::string type = joint.string("type");
+      if (type != "revolute" && type != "prismatic" && type != "fixed") {
+        joint.fail("type", "\"revolute\", \"prismatic\" or \"fixed\"; got \"" + type + "\"");
+      }
+      m.joint = type == "prismatic" ? JointType::Prismatic : JointType::Revolute;
+      const Vec3 xyz = joint.has("xyz") ? vec3(joint.numbers("xyz", 3)) : Vec3::Zero();
+      const auto r = joint.has("rpy") ? joint.numbers("rpy", 3) : std::vector<double>{0, 0, 0};
+      m.origin = Pose{rpy(r[0] * to_rad, r[1] * to_rad, r[2] * to_rad), xyz};
+      if (type == "fixed") {
+        if (f.has("dof")) f.fail("dof", "no DOF on a fixed joint");
+      } else {
+        if (!f.has("dof")) f.fail("dof", "the name of the DOF that drives this " + type + " joint");
+        const Vec3 axis = vec3(joint.numbers("axis", 3));
+        if (!(axis.norm() > 1e-9)) joint.fail("axis", "a non-zero axis");
+        m.axis = axis.normalized();
+        if (type == "prismatic" && info.angle_unit != "rad") {
+          joint.fail("type", "a prismatic joint only in a robot file with \"angle_unit\": \"rad\" (its DOF is in metres)");
+        }
+        m.theta = joint.number_or("offset", 0.0) * (type == "prismatic" ? 1.0 : to_rad);
+      }
+      joint.reject_unknown_keys();
     }
     if (f.has("pre")) {
       JsonObject pre = f.object("pre");
@@ -269,7 +311,14 @@ std::unique_ptr<RobotModel> robot_from_json(const nlohmann::json& doc, const std
     if (m.ratio == 0.0) f.fail("ratio", "a non-zero ratio (a frame with ratio 0 is a fixed frame: leave out 'dof')");
     f.reject_unknown_keys();
   }
-  // Every DOF drives at least one frame.
+  // Every DOF drives at least one frame; a prismatic joint's DOF is in metres
+  // (the file is in radians then: no angle conversion was applied to it).
+  for (int i = 0; i < robot->frame_count; ++i) {
+    const FrameModel& m = robot->frames[static_cast<std::size_t>(i)];
+    if (m.kind == FrameKind::Joint && m.joint == JointType::Prismatic && m.dof >= 0) {
+      info.prismatic_dofs.push_back(m.dof);
+    }
+  }
   for (int d = 0; d < robot->dof_count; ++d) {
     bool used = false;
     for (int i = 0; i < robot->frame_count; ++i) used = used || robot->frames[static_cast<std::size_t>(i)].dof == d;
@@ -315,14 +364,43 @@ std::unique_ptr<RobotModel> robot_from_json(const nlohmann::json& doc, const std
           if (!(v >= 0.0)) s.fail("size", "three non-negative full extents in metres");
         }
         sh.half_extents = 0.5 * vec3(extents);
+      } else if (type == "convex") {
+        // A hull fitted to a link mesh (handplan import-urdf): its vertices and
+        // the capsule that holds them (the broad phase's bound).
+        sh.type = ShapeType::Convex;
+        const auto& verts = s.at("vertices");
+        if (!verts.is_array() || verts.size() < 4) s.fail("vertices", "an array of at least 4 [x, y, z] vertices");
+        if (verts.size() > static_cast<std::size_t>(kMaxHullVertices)) {
+          s.fail_capacity("vertices", "at most " + std::to_string(kMaxHullVertices) + " vertices (kMaxHullVertices), got " +
+                                          std::to_string(verts.size()));
+        }
+        sh.vertex_count = static_cast<int>(verts.size());
+        for (std::size_t v = 0; v < verts.size(); ++v) {
+          sh.vertices[v] = vec3(as_numbers(verts[v], path, s.path("vertices[" + std::to_string(v) + "]"), 3));
+        }
+        finalize_shape(sh);
       } else {
-        s.fail("type", "\"capsule\", \"cylinder\", \"sphere\" or \"box\" (hand hulls come from hand_geometry), got " +
+        s.fail("type", "\"capsule\", \"cylinder\", \"sphere\", \"box\" or \"convex\" (the hand's hulls come from hand_geometry), got " +
                            printable(type));
       }
       const Vec3 xyz = s.has("xyz") ? vec3(s.numbers("xyz", 3)) : Vec3::Zero();
       const auto r = s.has("rpy") ? s.numbers("rpy", 3) : std::vector<double>{0, 0, 0};
       sh.local = Pose{rpy(r[0] * to_rad, r[1] * to_rad, r[2] * to_rad), xyz};
-      primitive_bound(sh, rs);
+      if (sh.type == ShapeType::Convex) {
+        JsonObject bound = s.object("bound");
+        rs.bound_p0 = vec3(bound.numbers("p0", 3));
+        rs.bound_p1 = vec3(bound.numbers("p1", 3));
+        rs.bound_radius = bound.number("radius");
+        if (!(rs.bound_radius >= 0.0)) bound.fail("radius", "a non-negative radius in metres");
+        bound.reject_unknown_keys();
+        check_bound_holds(rs, path, s.path("").substr(0, s.path("").size() - 1), "bound");  // in the shape's frame
+        rs.bound_p0 = sh.local.apply(rs.bound_p0);
+        rs.bound_p1 = sh.local.apply(rs.bound_p1);
+        s.number_or("margin", 0.0);
+      } else {
+        primitive_bound(sh, rs);
+      }
+      s.string_or("source", "");
       s.reject_unknown_keys();
       add_shape(*robot, std::move(rs), top, "shapes");
     }
@@ -386,8 +464,13 @@ std::unique_ptr<RobotModel> robot_from_json(const nlohmann::json& doc, const std
   }
 
   // ---- the PMD model -------------------------------------------------------------------
-  JsonObject pmd = top.object("pmd");
-  load_pmd(pmd, *robot);
+  // The PMD model: the hand's; an arm-only robot has none.
+  if (robot->hand_dofs > 0) {
+    JsonObject pmd = top.object("pmd");
+    load_pmd(pmd, *robot);
+  } else if (top.has("pmd")) {
+    top.fail("pmd", "no PMD block on a robot without hand DOF (hand_dofs 0)");
+  }
 
   // ---- planner defaults (optional): a robot with wide joint ranges wants finer
   // steps in normalized units; a scenario's planner block overrides them --------------

@@ -19,6 +19,10 @@ struct RobotInfo {
   std::string path;                     // the robot file
   std::string geometry_path;            // the hand geometry file it referenced
   std::vector<std::string> kautham_frame_names;
+  // Per DOF and per frame: the URDF joint or link name (the name itself unless
+  // the file gives a longer "urdf" one); the base frame's is the URDF's base link.
+  std::vector<std::string> dof_urdf_names;
+  std::vector<std::string> frame_urdf_names;
   Vec3 fingertip = Vec3::Zero();        // point in every *_distal frame (m)
   std::string angle_unit = "deg";
   // The robot's planner defaults: PlannerParams{} with the robot file's
@@ -28,6 +32,8 @@ struct RobotInfo {
   // The optional "visual_meshes" block as written (null without one): meshes
   // to draw per frame, which only the viewer reads (tools/view/visual_meshes).
   nlohmann::json visual_meshes;
+  // DOF driven by a prismatic joint (metres; only in files in radians).
+  std::vector<int> prismatic_dofs;
 };
 
 // The folders searched for robot names: the source tree's config/robots, then

@@ -109,6 +109,15 @@ std::vector<std::string> planner_list() {
   return out;
 }
 
+std::string planner_refusal(const ScenarioFile& s, const std::string& planner) {
+  const bool pmd_based = planner.compare(0, 3, "pmd") == 0;
+  if (pmd_based && s.robot->hand_dofs == 0) {
+    return "the PMD planners plan in the hand's PMD space; robot '" + std::string(s.robot->name.c_str()) +
+           "' has no hand DOF (an arm-only robot): plan it with rrtc or prm";
+  }
+  return std::string();
+}
+
 PlanRun& run_planner(const ScenarioFile& s, const std::string& planner, const PlannerParams& params) {
   if (planner == "prm") return run_one<PrmPlanner<>>(s, planner, params);
   if (planner == "rrtc") return run_one<RrtConnectPlanner<>>(s, planner, params);

@@ -26,6 +26,10 @@ struct PlanRun {
   PlannerParams params;
 };
 
+// Why `planner` cannot plan `s` at all (empty when it can): the PMD planners
+// need the hand's PMD model, which an arm-only robot (hand_dofs 0) lacks.
+std::string planner_refusal(const ScenarioFile& s, const std::string& planner);
+
 // Plans `s` with `planner` and `params`; the result lives in a static buffer
 // per planner (one at a time: not re-entrant).
 PlanRun& run_planner(const ScenarioFile& s, const std::string& planner, const PlannerParams& params);

@@ -72,10 +72,15 @@ void read_obstacle(JsonObject& o, std::size_t index, double to_rad, Obstacle& ou
 GivenConfig read_config(JsonObject& c, const RobotModel& robot, double to_rad) {
   GivenConfig g;
   g.arm = c.numbers("arm", static_cast<std::size_t>(robot.arm_dofs));
-  g.hand = c.numbers("hand", static_cast<std::size_t>(kHandDofs));
+  // An arm-only robot's configurations have no hand (or an empty one).
+  if (robot.hand_dofs > 0) {
+    g.hand = c.numbers("hand", static_cast<std::size_t>(robot.hand_dofs));
+  } else if (c.has("hand") && !(c.at("hand").is_array() && c.at("hand").empty())) {
+    c.fail("hand", "no hand values: the robot has no hand DOF (leave \"hand\" out, or give [])");
+  }
   g.q.resize(robot.dof_count);
   for (int i = 0; i < robot.arm_dofs; ++i) g.q[i] = g.arm[static_cast<std::size_t>(i)] * to_rad;
-  for (int i = 0; i < kHandDofs; ++i) g.q[robot.arm_dofs + i] = g.hand[static_cast<std::size_t>(i)] * to_rad;
+  for (int i = 0; i < robot.hand_dofs; ++i) g.q[robot.arm_dofs + i] = g.hand[static_cast<std::size_t>(i)] * to_rad;
   c.reject_unknown_keys();
   return g;
 }
@@ -139,6 +144,9 @@ ScenarioFile scenario_from_json(const nlohmann::json& doc, const std::string& pa
   } catch (const LoadError& e) {
     throw LoadError(path + ": key 'robot': the robot file failed to load: " + e.what());
   }
+  if (!s.robot_info.prismatic_dofs.empty() && s.angle_unit != "rad") {
+    top.fail("angles", "\"rad\": the robot has a prismatic DOF (in metres), which an angle unit cannot scale");
+  }
 
   s.scene = std::make_unique<Scene>();
   const auto& obstacles = top.at("obstacles");
@@ -197,6 +205,7 @@ std::string range_violation(const ScenarioFile& s, const GivenConfig& c, const s
 
 std::string pmd_map_violation(const ScenarioFile& s, const GivenConfig& c, const std::string& which) {
   const RobotModel& r = *s.robot;
+  if (r.hand_dofs == 0) return std::string();  // no hand, no PMD map
   HandVector hand;
   for (int i = 0; i < kHandDofs; ++i) {
     hand[i] = normalize(r.dofs[static_cast<std::size_t>(r.arm_dofs + i)], c.q[r.arm_dofs + i]);

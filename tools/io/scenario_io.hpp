@@ -18,7 +18,7 @@ namespace handplan::io {
 // radians for the core.
 struct GivenConfig {
   std::vector<double> arm;   // as written
-  std::vector<double> hand;  // as written (13)
+  std::vector<double> hand;  // as written (13, or none for an arm-only robot)
   DofVector q;               // radians, arm then hand
 };
 

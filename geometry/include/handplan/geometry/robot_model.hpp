@@ -20,7 +20,8 @@ namespace handplan {
 using Name = FixedName<kNameLength>;
 
 // One degree of freedom of the configuration vector (arm joints in chain order,
-// then the 13 hand DOF in docs/FORMATS.md's order). Range in radians.
+// then the 13 hand DOF in docs/FORMATS.md's order, if the robot has the hand).
+// Range in radians.
 struct DofModel {
   Name name;
   double lower = 0.0;
@@ -88,7 +89,11 @@ struct FramePair {
 struct RobotModel {
   Name name;
   int arm_dofs = 0;                       // leading DOF that belong to the arm
-  int dof_count = 0;                      // arm_dofs + kHandDofs
+  // The SAH's 13 DOF follow the arm's, or none: an arm-only robot (its own
+  // gripper fixed) has hand_dofs 0, no PMD model (pmd.dims 0) and no hand
+  // shapes; the full-space planners plan it, the PMD planners refuse it.
+  int hand_dofs = kHandDofs;
+  int dof_count = 0;                      // arm_dofs + hand_dofs
   std::array<DofModel, kMaxDofs> dofs{};
   int frame_count = 0;                    // parents precede children
   std::array<FrameModel, kMaxFrames> frames{};

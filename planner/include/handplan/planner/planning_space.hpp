@@ -23,10 +23,12 @@ class PlanningSpace {
   const RobotModel& robot() const noexcept { return *robot_; }
 
   int arm_dims() const noexcept { return robot_->arm_dofs; }
-  int hand_dims() const noexcept { return robot_->pmd.dims; }
+  // H glove coordinates; 0 for an arm-only robot (hand_dofs 0).
+  int hand_dims() const noexcept { return robot_->hand_dofs == 0 ? 0 : robot_->pmd.dims; }
   int dims() const noexcept { return arm_dims() + hand_dims(); }
 
-  // Planning coordinates -> joint values (rad, arm then 13 hand DOF). Returns
+  // Planning coordinates -> joint values (rad, arm then the 13 hand DOF if the
+  // robot has them). Returns
   // false (q still filled) when a hand DOF leaves its joint range.
   bool to_joints(const DofVector& x, DofVector& q) const noexcept;
   // The 13 hand DOF, normalized, for planning coordinates x.

@@ -193,6 +193,8 @@ Status PmdPlanner<MaxNodes, MaxEdges>::begin(const PlanRequest& request, PlanRes
       !edge_resolution_allowed(p.edge_resolution, checker_.space().robot())) {
     return result.status = Status::InvalidArgument;
   }
+  // FIND PATH samples the hand's PMD space: an arm-only robot has none.
+  if (checker_.space().hand_dims() == 0) return result.status = Status::InvalidArgument;
   checker_.reset_counters();
   rejections_.clear();
   rng_.reseed(p.seed);
