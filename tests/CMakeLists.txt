@@ -65,6 +65,13 @@ if(HANDPLAN_BUILD_TOOLS)
   endif()
   # The firmware image's scenario and printing code, checked on this machine.
   target_link_libraries(handplan_tests_tools PRIVATE handplan_firmware_host)
+  # The importers (tools/import/): only where they are built.
+  if(TARGET handplan_import)
+    find_package(tinyxml2 REQUIRED)
+    handplan_test_suite(import LIBS handplan_import tinyxml2::tinyxml2)
+    target_compile_definitions(handplan_tests_import PRIVATE HANDPLAN_CLI="${_hp_cli}")
+    add_dependencies(handplan_tests_import handplan)
+  endif()
   handplan_test_suite(sil LIBS handplan::sim handplan::planner handplan_io handplan_sil_rig LABELS sil)
 endif()
 add_subdirectory(c_api)

@@ -558,9 +558,11 @@ double point_speed(const RobotModel& robot, std::uint64_t seed) {
 }  // namespace
 
 Vec3 rpy_of(const Mat3& R) {
-  const double sp = -R(2, 0);
-  const double pitch = std::asin(std::max(-1.0, std::min(1.0, sp)));
-  if (std::fabs(sp) < 1.0 - 1e-12) return Vec3(std::atan2(R(2, 1), R(2, 2)), pitch, std::atan2(R(1, 0), R(0, 0)));
+  // atan2 throughout: asin(-R20) loses half the digits near pitch = +-pi/2
+  // (UR5's and many other URDFs' joints sit exactly there).
+  const double cp = std::hypot(R(0, 0), R(1, 0));
+  const double pitch = std::atan2(-R(2, 0), cp);
+  if (cp > 1e-12) return Vec3(std::atan2(R(2, 1), R(2, 2)), pitch, std::atan2(R(1, 0), R(0, 0)));
   return Vec3(0.0, pitch, std::atan2(-R(0, 1), R(1, 1)));
 }
 

@@ -4,6 +4,30 @@
 
 namespace handplan::io {
 
+nlohmann::json path_json(const ScenarioFile& s, const DofVector* waypoints, std::size_t count) {
+  const PlanningSpace space(s.robot.get());
+  const double f = 1.0 / angle_to_rad(s);
+  nlohmann::json path = nlohmann::json::array();
+  for (std::size_t i = 0; i < count; ++i) {
+    nlohmann::json wp;
+    if (i == 0 || i + 1 == count) {
+      const GivenConfig& g = i == 0 ? s.start : s.goal;
+      wp["arm"] = g.arm;
+      if (s.robot->hand_dofs > 0) wp["hand"] = g.hand;
+    } else {
+      DofVector q;
+      space.to_joints(waypoints[i], q);
+      std::vector<double> arm, hand;
+      for (int d = 0; d < s.robot->arm_dofs; ++d) arm.push_back(q[d] * f);
+      for (int d = 0; d < s.robot->hand_dofs; ++d) hand.push_back(q[s.robot->arm_dofs + d] * f);
+      wp["arm"] = arm;
+      if (s.robot->hand_dofs > 0) wp["hand"] = hand;
+    }
+    path.push_back(wp);
+  }
+  return path;
+}
+
 nlohmann::json result_json(const ScenarioFile& s, const CollisionWorld& world, const PlanResult& r,
                            const ResultMeta& meta) {
   nlohmann::json out;
@@ -23,26 +47,7 @@ nlohmann::json result_json(const ScenarioFile& s, const CollisionWorld& world, c
   out["box_grown"] = r.box_grown;
   out["smoothed"] = r.smoothed;
 
-  const PlanningSpace space(s.robot.get());
-  const double f = 1.0 / angle_to_rad(s);
-  nlohmann::json path = nlohmann::json::array();
-  for (std::size_t i = 0; i < r.path.size(); ++i) {
-    nlohmann::json wp;
-    if (i == 0 || i + 1 == r.path.size()) {
-      const GivenConfig& g = i == 0 ? s.start : s.goal;
-      wp["arm"] = g.arm;
-      if (s.robot->hand_dofs > 0) wp["hand"] = g.hand;
-    } else {
-      DofVector q;
-      space.to_joints(r.path[i], q);
-      std::vector<double> arm, hand;
-      for (int d = 0; d < s.robot->arm_dofs; ++d) arm.push_back(q[d] * f);
-      for (int d = 0; d < s.robot->hand_dofs; ++d) hand.push_back(q[s.robot->arm_dofs + d] * f);
-      wp["arm"] = arm;
-      if (s.robot->hand_dofs > 0) wp["hand"] = hand;
-    }
-    path.push_back(wp);
-  }
+  nlohmann::json path = path_json(s, r.path.data(), r.path.size());
   out["path"] = path;
   // The DOF names of a waypoint's values, in order: "arm" then "hand".
   nlohmann::json arm_names = nlohmann::json::array(), hand_names = nlohmann::json::array();

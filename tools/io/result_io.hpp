@@ -20,7 +20,12 @@ struct ResultMeta {
   double time_us = 0.0;
 };
 
-// Waypoints of `result.path` (planning coordinates) as {"arm": [...], "hand": [...]}.
+// Waypoints (planning coordinates) as the result's "path": {"arm": [...],
+// "hand": [...]} in the scenario's angle unit, the first and the last exactly
+// the scenario's start and goal as written; no "hand" for an arm-only robot.
+nlohmann::json path_json(const ScenarioFile& s, const DofVector* waypoints, std::size_t count);
+
+// The result JSON of a planner run.
 nlohmann::json result_json(const ScenarioFile& s, const CollisionWorld& world, const PlanResult& result,
                            const ResultMeta& meta);
 

@@ -27,6 +27,7 @@
 #include "child_process.hpp"
 #include "naturalness.hpp"
 #include "ompl_query.hpp"
+#include "result_io.hpp"
 #include "run_planner.hpp"
 #include "view_page.hpp"
 
@@ -51,6 +52,7 @@ struct Options {
   std::string plot;      // SVG of the summary table
   std::string view_run;  // the viewer's page of the first run of handplan's first planner
   std::string three_dir;
+  std::string paths;  // non-empty: every solved run's path as DIR/<scenario>-<planner>-<seed>.json
 };
 
 std::string stem(const std::string& path) {
@@ -128,7 +130,8 @@ std::string method_text(const Options& opt, const hp::io::ScenarioFile& s) {
 }
 
 ob::RunRecord run_handplan(const hp::io::ScenarioFile& s, const std::string& planner, std::uint64_t seed,
-                           int* exit_code, const std::string& view_file, const std::string& three_dir) {
+                           int* exit_code, const std::string& view_file, const std::string& three_dir,
+                           const std::string& paths_dir) {
   hp::PlannerParams params = s.params;
   params.seed = seed;
   params.mode = hp::EdgeMode::Lazy;  // `handplan bench`'s default mode
@@ -162,6 +165,13 @@ ob::RunRecord run_handplan(const hp::io::ScenarioFile& s, const std::string& pla
   rec.main_cpu_us = rec.cpu_us;  // one thread
   rec.checks = run.result.collision_checks;
   rec.nodes = run.result.nodes;
+  if (rec.solved && !paths_dir.empty()) {
+    std::ofstream f(paths_dir + "/" + stem(s.path) + "-" + planner + "-" + std::to_string(seed) + ".json");
+    f << nlohmann::json{{"scenario", s.name}, {"planner", planner}, {"seed", seed},
+                        {"path", hp::io::path_json(s, run.result.path.data(), run.result.path.size())}}
+             .dump(1)
+      << "\n";
+  }
   if (rec.solved) {
     rec.path_length = run.result.path_length;
     if (planner == "pmd") rec.dimension = run.result.dimension;
@@ -176,6 +186,7 @@ ob::RunRecord run_ompl(const hp::io::ScenarioFile& s, const std::string& planner
                        const Options& opt) {
   ob::OmplSettings settings;
   settings.time_limit_s = opt.time_limit_s;
+  if (!opt.paths.empty()) settings.path_file = opt.paths + "/" + stem(s.path) + "-" + planner + "-" + std::to_string(seed) + ".json";
   const hp::PlannerParams params = s.params;
   const auto t0 = std::chrono::steady_clock::now();
   const ob::ChildResult child = ob::run_in_child(
@@ -272,7 +283,7 @@ int run(const Options& opt) {
         const std::uint64_t seed = opt.seed + static_cast<std::uint64_t>(i);
         if (hp::io::known_planner(planner)) {
           int code = kExitOk;
-          pr.runs.push_back(run_handplan(s, planner, seed, &code, view_pending ? opt.view_run : "", three_dir));
+          pr.runs.push_back(run_handplan(s, planner, seed, &code, view_pending ? opt.view_run : "", three_dir, opt.paths));
           view_pending = false;
           if (code != kExitOk) return code;
         } else {
@@ -337,6 +348,7 @@ int main(int argc, char** argv) {
   app.add_flag("--json", opt.json, "Print the summary rows as one JSON array (handplan bench --json's keys)");
   app.add_option("--log", opt.log, "OMPL benchmark log (one per scenario: FILE-<scenario>.log when several)");
   app.add_option("--csv", opt.csv, "CSV of every run");
+  app.add_option("--paths", opt.paths, "A folder: every solved run's path as <scenario>-<planner>-<seed>.json, for handplan validate");
   app.add_option("--time-limit", opt.time_limit_s, "OMPL: seconds per query")->check(CLI::PositiveNumber);
   app.add_option("--planners", opt.planners, "Planners to run")->delimiter(',');
   app.add_option("--plot", opt.plot, "SVG plot of the summary table (median time with p95 whiskers, checks)");

@@ -26,6 +26,9 @@
 
 #include "handplan/planner/query.hpp"
 #include "naturalness.hpp"
+#include "result_io.hpp"
+
+#include <fstream>
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
@@ -215,6 +218,14 @@ RunRecord run_ompl_query(const io::ScenarioFile& s, const PlannerParams& params,
     const io::Naturalness n = io::path_naturalness(*s.robot, waypoints);
     rec.naturalness_mean = n.mean;
     rec.naturalness_max = n.max;
+    if (!settings.path_file.empty()) {
+      std::ofstream f(settings.path_file);
+      f << nlohmann::json{{"scenario", s.name}, {"planner", planner}, {"seed", seed},
+                          {"path", io::path_json(s, waypoints.data(), waypoints.size())}}
+               .dump(1)
+        << "\n";
+      if (!f) throw std::runtime_error("cannot write the path file " + settings.path_file);
+    }
   }
   return rec;
 }

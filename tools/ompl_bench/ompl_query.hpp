@@ -32,6 +32,7 @@ namespace handplan::ompl_bench {
 struct OmplSettings {
   double time_limit_s = 10.0;  // per query (solve only; setup and shortcutting come on top)
   bool simplify = true;        // shortcut a found path (PlannerParams::smoothing decides for handplan's)
+  std::string path_file;       // non-empty: a solved query's path is written there ({"path": [...]}, the result's waypoints)
 };
 
 // ompl-prm, ompl-lazyprm, ompl-rrtconnect, ompl-kpiece.

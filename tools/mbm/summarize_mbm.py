@@ -1,0 +1,114 @@
+#!/usr/bin/env python3
+"""Per-set table of a MotionBenchMaker run (tools/mbm/run_mbm.sh's output folder).
+
+Rows per set and planner: problems, start or goal in collision, solved, paths
+valid at 1/1024 rad (handplan validate), median and p95 planning time of the
+solved problems (microseconds), median collision checks; VAMP's figures for the
+Panda sets (the shared data README) beside them.
+"""
+import csv
+import glob
+import json
+import os
+import statistics
+import sys
+
+# VAMP's RRT-Connect on this machine class (shared data README): median / p95 us, planning only.
+VAMP = {"box_panda": (113, 297), "bookshelf_small_panda": (55, 831), "table_pick_panda": (48, 96)}
+
+
+def quantile(values, q):
+    if not values:
+        return float("nan")
+    v = sorted(values)
+    pos = q * (len(v) - 1)
+    lo = int(pos)
+    hi = min(lo + 1, len(v) - 1)
+    return v[lo] + (pos - lo) * (v[hi] - v[lo])
+
+
+def valid_file(path):
+    if not os.path.exists(path):
+        return None
+    with open(path) as f:
+        text = f.read()
+    return "validate_exit 0" in text
+
+
+def summarize(out, sets):
+    rows = []
+    for s in sets:
+        robot, name = s.split("/", 1)
+        d = os.path.join(out, robot, name)
+        problems = sorted(glob.glob(os.path.join(d, "problems", "problem*.json")))
+        ids = [os.path.basename(p)[len("problem"):-len(".json")] for p in problems]
+        for variant in ("rrtc-nosmooth", "rrtc", "prm", "ompl-rrtconnect-nosimplify", "ompl-rrtconnect"):
+            times, checks = [], []
+            solved = valid = colliding = 0
+            invalid = []
+            for i in ids:
+                if variant.startswith("ompl"):
+                    c = os.path.join(d, "ompl", "problem%s.csv" % i)
+                    if not os.path.exists(c):
+                        continue
+                    with open(c) as f:
+                        rec = next(csv.DictReader(f), None)
+                    if rec is None:
+                        continue
+                    if "collision" in rec["status"] or "invalid" in rec["status"].lower():
+                        colliding += 1
+                        continue
+                    if rec["solved"] != "1":
+                        continue
+                    solved += 1
+                    t = float(rec["time_us"])
+                    if variant.endswith("nosimplify") and rec["simplify_us"]:
+                        t -= float(rec["simplify_us"])
+                    times.append(t)
+                    checks.append(float(rec["checks"]))
+                    ok = valid_file(os.path.join(d, "ompl", "problem%s-ompl-rrtconnect-1.json.valid" % i))
+                else:
+                    r = os.path.join(d, "results", "problem%s.%s.json" % (i, variant))
+                    if not os.path.exists(r):
+                        continue
+                    with open(r) as f:
+                        res = json.load(f)
+                    if res["status"] in ("start_in_collision", "goal_in_collision"):
+                        colliding += 1
+                        continue
+                    if not res["solved"]:
+                        continue
+                    solved += 1
+                    times.append(res["time_us"])
+                    checks.append(res["collision_checks"])
+                    ok = valid_file(r + ".valid")
+                if ok:
+                    valid += 1
+                else:
+                    invalid.append(i)
+            rows.append({"set": name, "planner": variant, "problems": len(ids), "start_goal_colliding": colliding,
+                         "solved": solved, "valid": valid, "invalid_problems": invalid,
+                         "median_us": quantile(times, 0.5), "p95_us": quantile(times, 0.95),
+                         "median_checks": quantile(checks, 0.5)})
+    return rows
+
+
+def main():
+    out = sys.argv[1]
+    sets = sys.argv[2:]
+    rows = summarize(out, sets)
+    with open(os.path.join(out, "summary.json"), "w") as f:
+        json.dump(rows, f, indent=1)
+    print("%-24s %-27s %5s %5s %7s %6s %10s %10s %9s  %s" % ("set", "planner", "probs", "s/g x", "solved", "valid",
+                                                         "median us", "p95 us", "checks", "VAMP median/p95 us"))
+    for r in rows:
+        vamp = VAMP.get(r["set"])
+        note = "%d / %d" % vamp if vamp and r["planner"] in ("rrtc-nosmooth", "ompl-rrtconnect-nosimplify") else ""
+        print("%-24s %-27s %5d %5d %7d %6d %10.0f %10.0f %9.0f  %s" % (r["set"], r["planner"], r["problems"],
+              r["start_goal_colliding"], r["solved"], r["valid"], r["median_us"], r["p95_us"], r["median_checks"], note))
+        if r["invalid_problems"]:
+            print("    invalid at 1/1024 rad: problems " + ", ".join(r["invalid_problems"]))
+
+
+if __name__ == "__main__":
+    main()
