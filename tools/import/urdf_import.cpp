@@ -664,14 +664,21 @@ UrdfImport import_urdf(const UrdfImportOptions& opt) {
               kExitCapacity);
     }
     for (const auto& [a, b] : hand.pairs) allow(a, b);
-    // The palm's flange sits on the arm's last body: the nearest frame above it with shapes.
-    std::string above = im.mount_frame;
-    std::set<std::string> shaped;
+    // The palm's flange sits on the arm's last moving body: exempt it from the
+    // frames rigidly attached to that body, from the mount up to the first
+    // frame with a joint (included).
+    std::set<std::string> shaped, moving;
     for (const auto& s : im.shapes) shaped.insert(s.at("frame").get<std::string>());
-    while (!above.empty() && shaped.count(above) == 0) above = im.parent_frame.count(above) != 0 ? im.parent_frame[above] : "";
-    if (!above.empty()) {
-      allow("palm", above);
-      im.note("allowed: palm vs " + above + " (the SAH's flange on the arm's last body)");
+    for (const auto& f : frames) {
+      if (f.contains("dof")) moving.insert(f.at("name").get<std::string>());
+    }
+    for (std::string above = im.mount_frame; !above.empty();
+         above = im.parent_frame.count(above) != 0 ? im.parent_frame[above] : std::string()) {
+      if (shaped.count(above) != 0) {
+        allow("palm", above);
+        im.note("allowed: palm vs " + above + " (the SAH's flange on the arm's last body)");
+      }
+      if (moving.count(above) != 0) break;
     }
   }
   if (static_cast<int>(pairs.size()) > kMaxAllowedPairs) {
