@@ -15,6 +15,8 @@ packages=(
   libompl-dev  # optional for the build: handplan-ompl-bench (tools/ompl_bench/)
   pybind11-dev python3-dev python3-numpy  # optional: the Python module (tools/python/)
   clang libfuzzer-14-dev  # the ASan + UBSan build with the libFuzzer targets (tests/fuzz/)
+  # optional for the build: handplan import-urdf / import-moveit (tools/import/)
+  liburdfdom-dev libtinyxml2-dev libyaml-cpp-dev
 )
 if [ "${1:-}" = "--browser" ]; then
   packages+=(chromium)  # the viewer's browser test (tests/viewer/)
