@@ -354,7 +354,8 @@ TEST_CASE("embedded scenario: plans exactly like the JSON one, and the firmware 
   handplan::io::ResultMeta meta;
   meta.seed = s.params.seed;
   meta.time_us = 1234.5;
-  const nlohmann::json cli = handplan::io::result_json(s, from_json->checker().world(), *r_json, meta);
+  nlohmann::json cli = handplan::io::result_json(s, from_json->checker().world(), *r_json, meta);
+  cli.erase("joints");  // the DOF names: the image's printer does not write them (docs/FORMATS.md)
   std::vector<double> joints;
   const handplan::PlanningSpace& space = from_embedded->checker().space();
   for (std::size_t i = 0; i < r_emb->path.size(); ++i) {
@@ -425,9 +426,10 @@ TEST_CASE("firmware image's run on this machine: through the C API on the mock d
   board::finish_embedded();
   const nlohmann::json fw = nlohmann::json::parse(text);
   // What the C API does not report is left out; everything else is the CLI's.
-  for (const char* absent : {"box_grown", "smoothed", "diagnostics"}) CHECK_FALSE(fw.contains(absent));
+  for (const char* absent : {"box_grown", "smoothed", "diagnostics", "joints"}) CHECK_FALSE(fw.contains(absent));
   for (auto it = cli.begin(); it != cli.end(); ++it) {
-    if (it.key() == "time_us" || it.key() == "box_grown" || it.key() == "smoothed" || it.key() == "diagnostics") {
+    if (it.key() == "time_us" || it.key() == "box_grown" || it.key() == "smoothed" || it.key() == "diagnostics" ||
+        it.key() == "joints") {
       continue;
     }
     INFO("key " << it.key());

@@ -356,7 +356,7 @@ struct Importer {
         fo.tolerance = opt.tolerance;
         fo.max_pieces = opt.max_pieces;
         fo.contain = true;
-        // The tolerance grows (x1.5, up to 8 times) until the vertex budget holds
+        // The tolerance grows (x1.15, up to 20 times) until the vertex budget holds
         // the mesh in max_pieces pieces: a coarser single hull grows out less
         // than pieces do at their cut rims.
         mesh_fit::MeshFit fit;
@@ -365,8 +365,8 @@ struct Importer {
             fit = mesh_fit::fit_mesh(mesh, fo);
             break;
           } catch (const std::runtime_error& e) {
-            if (attempt == 8) fail(where_link(link.name) + ": mesh " + file + ": " + e.what());
-            fo.tolerance *= 1.5;
+            if (attempt == 20) fail(where_link(link.name) + ": mesh " + file + ": " + e.what());
+            fo.tolerance *= 1.15;
           }
         }
         double worst = 0.0;

@@ -914,16 +914,27 @@ ContainedHull contain_points(const std::vector<Vec3>& points, const std::vector<
     offset[f] = normal[f].dot(a);
     for (int k = 0; k < 3; ++k) faces_at[static_cast<std::size_t>(t[static_cast<std::size_t>(k)])].push_back(f);
   }
-  // Vertex directions: the mean normal of the faces at the vertex, scaled so
-  // that each of those faces moves out by at least 1 per unit of t.
+  // Vertex directions d with n_f . d >= 1 for every face f at the vertex (each
+  // face moves out by at least t when the vertex moves by t d), short: cyclic
+  // projections onto those half-spaces from 0 (an average of the normals would
+  // lean toward the side with more faces and be long at a sharp edge).
   std::vector<Vec3> dir(n, Vec3::Zero());
   for (std::size_t i = 0; i < n; ++i) {
-    Vec3 u = Vec3::Zero();
-    for (std::size_t f : faces_at[i]) u += normal[f];
-    u.normalize();
+    Vec3 d = Vec3::Zero();
+    for (int sweep = 0; sweep < 200; ++sweep) {
+      bool moved = false;
+      for (std::size_t f : faces_at[i]) {
+        const double gap = 1.0 - normal[f].dot(d);
+        if (gap > 1e-9) {
+          d += gap * normal[f];
+          moved = true;
+        }
+      }
+      if (!moved) break;
+    }
     double least = 1.0;
-    for (std::size_t f : faces_at[i]) least = std::min(least, normal[f].dot(u));
-    dir[i] = u / std::max(least, 0.2);
+    for (std::size_t f : faces_at[i]) least = std::min(least, normal[f].dot(d));
+    dir[i] = least > 0.0 ? d / least : d;
   }
   // The first t: the largest excess of a point over a face plane (a lower bound).
   double t = quantum;

@@ -9,6 +9,9 @@
 #   tools/mbm/run_mbm.sh [BUILD_DIR] [OUT_DIR] [SETS...]
 #   SETS: e.g. panda/box_panda (default: every set of both robots)
 #   MBM_LIMIT=N plans only the first N problems of each set.
+#   MBM_VARIANTS="rrtc rrtc-nosmooth prm" the handplan runs (default all three);
+#   MBM_OMPL=0 skips OMPL; VAMP_MBM=path/to/vamp_mbm (tools/vamp/build_and_run_vamp.sh)
+#   also runs VAMP's RRT-Connect on every problem and validates its paths.
 set -euo pipefail
 here=$(cd "$(dirname "$0")/../.." && pwd)
 build=${1:-$here/build}
@@ -50,7 +53,7 @@ for set in "${sets[@]}"; do
     n=$((n + 1)); [ "$n" -le "$limit" ] || break
     p=$dir/problems/problem$id.json
     [ -f "$p" ] || "$hp" import-moveit --robot "$out/robots/$robot.json" "$scene" "$src/request$id.yaml" -o "$p" --quiet >/dev/null
-    for variant in rrtc rrtc-nosmooth prm; do
+    for variant in ${MBM_VARIANTS:-rrtc rrtc-nosmooth prm}; do
       planner=${variant%-nosmooth}
       extra=(); [ "$variant" = rrtc-nosmooth ] && extra=(--no-smoothing)
       r=$dir/results/problem$id.$variant.json
@@ -63,7 +66,7 @@ for set in "${sets[@]}"; do
       set -e
       echo "$rc" >"$r.rc"
     done
-    if [ -x "$ob" ]; then
+    if [ -x "$ob" ] && [ "${MBM_OMPL:-1}" != 0 ]; then
       "$ob" "$p" --planners ompl-rrtconnect --runs 1 --seed 1 --json --csv "$dir/ompl/problem$id.csv" \
         --log "$dir/ompl/problem$id.log" --paths "$dir/ompl" >/dev/null 2>"$dir/ompl/problem$id.err" || true
       f=$dir/ompl/problem$id-ompl-rrtconnect-1.json
@@ -74,5 +77,14 @@ for set in "${sets[@]}"; do
     printf '\r%s %s' "$set" "$n" >&2
   done
   echo >&2
+  if [ -n "${VAMP_MBM:-}" ]; then
+    mkdir -p "$dir/vamp"
+    taskset -c 0 "$VAMP_MBM" "$robot" "$dir/vamp" $(ls "$dir"/problems/problem*.json | head -n "$limit") >"$dir/vamp/vamp.csv"
+    for f in "$dir"/vamp/*.vamp.json "$dir"/vamp/*.vamp-simplified.json; do
+      [ -f "$f" ] || continue
+      id=$(basename "$f"); id=${id%%.*}
+      set +e; "$hp" validate "$dir/problems/$id.json" "$f" --resolution "$res" >"$f.valid" 2>&1; echo "validate_exit $?" >>"$f.valid"; set -e
+    done
+  fi
 done
 python3 "$here/tools/mbm/summarize_mbm.py" "$out" "${sets[@]}"

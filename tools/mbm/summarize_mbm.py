@@ -14,6 +14,7 @@ import statistics
 import sys
 
 # VAMP's RRT-Connect on this machine class (shared data README): median / p95 us, planning only.
+# The vamp-rrtc rows are VAMP measured in the same run (tools/vamp), when it was built.
 VAMP = {"box_panda": (113, 297), "bookshelf_small_panda": (55, 831), "table_pick_panda": (48, 96)}
 
 
@@ -42,12 +43,30 @@ def summarize(out, sets):
         d = os.path.join(out, robot, name)
         problems = sorted(glob.glob(os.path.join(d, "problems", "problem*.json")))
         ids = [os.path.basename(p)[len("problem"):-len(".json")] for p in problems]
-        for variant in ("rrtc-nosmooth", "rrtc", "prm", "ompl-rrtconnect-nosimplify", "ompl-rrtconnect"):
+        vamp = {}
+        vcsv = os.path.join(d, "vamp", "vamp.csv")
+        if os.path.exists(vcsv):
+            with open(vcsv) as f:
+                for line in f:
+                    p = line.strip().split(",")
+                    vamp[p[0][len("problem"):]] = p
+        for variant in ("rrtc-nosmooth", "rrtc", "prm", "ompl-rrtconnect-nosimplify", "ompl-rrtconnect", "vamp-rrtc",
+                        "vamp-rrtc-simplified"):
             times, checks = [], []
             solved = valid = colliding = 0
             invalid = []
+            if variant.startswith("vamp") and not vamp:
+                continue
             for i in ids:
-                if variant.startswith("ompl"):
+                if variant.startswith("vamp"):
+                    if i not in vamp or vamp[i][1] != "1":
+                        continue
+                    solved += 1
+                    t = float(vamp[i][2]) + (float(vamp[i][3]) if variant.endswith("simplified") else 0.0)
+                    times.append(t)
+                    suffix = ".vamp-simplified.json.valid" if variant.endswith("simplified") else ".vamp.json.valid"
+                    ok = valid_file(os.path.join(d, "vamp", "problem%s%s" % (i, suffix)))
+                elif variant.startswith("ompl"):
                     c = os.path.join(d, "ompl", "problem%s.csv" % i)
                     if not os.path.exists(c):
                         continue
@@ -86,6 +105,8 @@ def summarize(out, sets):
                     valid += 1
                 else:
                     invalid.append(i)
+            if not times and variant.startswith("ompl") and solved == 0 and colliding == 0:
+                continue
             rows.append({"set": name, "planner": variant, "problems": len(ids), "start_goal_colliding": colliding,
                          "solved": solved, "valid": valid, "invalid_problems": invalid,
                          "median_us": quantile(times, 0.5), "p95_us": quantile(times, 0.95),
@@ -103,7 +124,7 @@ def main():
                                                          "median us", "p95 us", "checks", "VAMP median/p95 us"))
     for r in rows:
         vamp = VAMP.get(r["set"])
-        note = "%d / %d" % vamp if vamp and r["planner"] in ("rrtc-nosmooth", "ompl-rrtconnect-nosimplify") else ""
+        note = "%d / %d" % vamp if vamp and r["planner"] in ("rrtc-nosmooth", "vamp-rrtc") else ""
         print("%-24s %-27s %5d %5d %7d %6d %10.0f %10.0f %9.0f  %s" % (r["set"], r["planner"], r["problems"],
               r["start_goal_colliding"], r["solved"], r["valid"], r["median_us"], r["p95_us"], r["median_checks"], note))
         if r["invalid_problems"]:

@@ -1,56 +1,50 @@
 #!/usr/bin/env bash
-# Builds VAMP (KavrakiLab/vamp, the planner of the MotionBenchMaker figures in
-# ../shared/data/README-robots-and-benchmarks.md) from local copies of its
-# public source and of the dependencies its CMake fetches with CPM (nigh,
-# pdqsort, SIMDxorshift; nanobind for the Python bindings its MotionBenchMaker
-# evaluation uses), with no network: each CPM package is pointed at its local
-# folder (CPM_<name>_SOURCE) and CPM.cmake itself at a local file. Nothing of
-# VAMP is copied into this repository. Outside CI; a benchmark aid.
+# Builds tools/vamp/vamp_mbm.cc (VAMP's RRT-Connect on handplan scenarios)
+# against local copies of VAMP's public source and of its pinned dependencies
+# (nigh, pdqsort, SIMDxorshift), then runs the MotionBenchMaker comparison:
+# tools/mbm/run_mbm.sh with VAMP beside handplan on the same imported problems,
+# every path of both validated by `handplan validate` at 1/1024 rad. Outside
+# CI; nothing of VAMP is copied into this repository.
 #
-#   tools/vamp/build_and_run_vamp.sh --vamp DIR --nigh DIR --pdqsort DIR \
-#       --simdxorshift DIR --nanobind DIR --cpm CPM.cmake [--build DIR] [--sets "box bookshelf_small table_pick"]
+#   tools/vamp/build_and_run_vamp.sh --vamp DIR --nigh DIR --pdqsort DIR --simdxorshift DIR \
+#       [--build BUILD] [--out OUT] [SETS...]
 #
-# Then it runs VAMP's own MotionBenchMaker evaluation (RRT-Connect, its
-# defaults) on the Panda sets, one core, and prints its per-set table; the
-# handplan side of the same problems is tools/mbm/run_mbm.sh. The ratio of the
-# two per-set medians is the exact comparison docs/BENCHMARKS.md asks for.
-#
-# Status: written against VAMP's public CMake (CPMAddPackage of
-# gh:kavrakilab/nigh, gh:orlp/pdqsort, gh:lemire/SIMDxorshift, gh:wjakob/nanobind);
-# not run on this project's machines, which have neither VAMP's source nor its
-# dependencies (their network reaches Debian's and npm's registries only).
+# VAMP's own CMake fetches CPM.cmake and the three packages from the network,
+# which these machines lack; VAMP's C++ planner is header-only apart from
+# SIMDxorshift's two C files, so the driver is compiled directly (g++, -O3
+# -march=native, as VAMP builds for its host) with the copies' include
+# folders. Pinned versions (VAMP's cmake/Dependencies.cmake): nigh
+# 97130999440647c204e0265d05a997dbd8da4e70, pdqsort
+# b1ef26a55cdb60d236a5cb199c4234c704f46726, SIMDxorshift
+# 857c1a01df53cf1ee1ae8db3238f0ef42ef8e490; VAMP itself as shipped with the
+# shared data, f6de6a72e0725ba08e0829f0a34261a3f465aed7.
 set -euo pipefail
-vamp= nigh= pdqsort= simdxorshift= nanobind= cpm= build= sets="box bookshelf_small table_pick"
+here=$(cd "$(dirname "$0")/../.." && pwd)
+vamp= nigh= pdqsort= simdxorshift= build=$here/build out=
+sets=()
 while [ $# -gt 0 ]; do
   case "$1" in
     --vamp) vamp=$2; shift 2 ;;
     --nigh) nigh=$2; shift 2 ;;
     --pdqsort) pdqsort=$2; shift 2 ;;
     --simdxorshift) simdxorshift=$2; shift 2 ;;
-    --nanobind) nanobind=$2; shift 2 ;;
-    --cpm) cpm=$2; shift 2 ;;
     --build) build=$2; shift 2 ;;
-    --sets) sets=$2; shift 2 ;;
-    *) echo "build_and_run_vamp: unknown argument $1" >&2; exit 2 ;;
+    --out) out=$2; shift 2 ;;
+    -*) echo "build_and_run_vamp: unknown option $1" >&2; exit 2 ;;
+    *) sets+=("$1"); shift ;;
   esac
 done
-for v in vamp nigh pdqsort simdxorshift nanobind cpm; do
-  if [ -z "${!v}" ] || [ ! -e "${!v}" ]; then
-    echo "build_and_run_vamp: --$v: give the local path (missing: '${!v}')" >&2
-    exit 2
-  fi
-done
-build=${build:-$vamp/build-handplan}
-# Its build for the host, as the shared README's figures were made (-O3 -march=native).
-cmake -S "$vamp" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release \
-  -DCMAKE_CXX_FLAGS="-O3 -march=native" \
-  -DCPM_DOWNLOAD_LOCATION="$cpm" -DCPM_USE_LOCAL_PACKAGES=OFF \
-  -DCPM_nigh_SOURCE="$nigh" -DCPM_pdqsort_SOURCE="$pdqsort" \
-  -DCPM_SIMDxorshift_SOURCE="$simdxorshift" -DCPM_nanobind_SOURCE="$nanobind" \
-  -DFETCHCONTENT_FULLY_DISCONNECTED=ON
-cmake --build "$build" -j "$(nproc)"
-# VAMP's Python package from that build, then its MotionBenchMaker script on one core.
-export PYTHONPATH="$build:$vamp/src:${PYTHONPATH:-}"
-for set in $sets; do
-  taskset -c 0 python3 "$vamp/scripts/evaluate_mbm.py" --robot panda --planner rrtc --dataset "$set"
-done
+[ -f "$vamp/src/impl/vamp/planning/rrtc.hh" ] || { echo "build_and_run_vamp: --vamp: no VAMP source at '$vamp'" >&2; exit 2; }
+[ -d "$nigh/src/nigh" ] || { echo "build_and_run_vamp: --nigh: no nigh source at '$nigh'" >&2; exit 2; }
+[ -f "$pdqsort/pdqsort.h" ] || { echo "build_and_run_vamp: --pdqsort: no pdqsort.h in '$pdqsort'" >&2; exit 2; }
+[ -f "$simdxorshift/src/simdxorshift128plus.c" ] || { echo "build_and_run_vamp: --simdxorshift: no source at '$simdxorshift'" >&2; exit 2; }
+out=${out:-$build/mbm-vamp}
+mkdir -p "$out"
+bin=$out/vamp_mbm
+if [ ! -x "$bin" ] || [ "$here/tools/vamp/vamp_mbm.cc" -nt "$bin" ]; then
+  g++ -std=c++17 -O3 -march=native -DNDEBUG -w \
+    -I "$vamp/src/impl" -I "$nigh/src" -I "$pdqsort" -I "$simdxorshift/include" -I /usr/include/eigen3 \
+    "$here/tools/vamp/vamp_mbm.cc" "$simdxorshift/src/simdxorshift128plus.c" "$simdxorshift/src/xorshift128plus.c" \
+    -o "$bin"
+fi
+VAMP_MBM=$bin "$here/tools/mbm/run_mbm.sh" "$build" "$out" "${sets[@]}"
