@@ -57,8 +57,10 @@ def summarize(out, sets):
             invalid = []
             if variant.startswith("vamp") and not vamp:
                 continue
+            seen = False
             for i in ids:
                 if variant.startswith("vamp"):
+                    seen = seen or i in vamp
                     if i not in vamp or vamp[i][1] != "1":
                         continue
                     solved += 1
@@ -70,6 +72,7 @@ def summarize(out, sets):
                     c = os.path.join(d, "ompl", "problem%s.csv" % i)
                     if not os.path.exists(c):
                         continue
+                    seen = True
                     with open(c) as f:
                         rec = next(csv.DictReader(f), None)
                     if rec is None:
@@ -90,6 +93,7 @@ def summarize(out, sets):
                     r = os.path.join(d, "results", "problem%s.%s.json" % (i, variant))
                     if not os.path.exists(r):
                         continue
+                    seen = True
                     with open(r) as f:
                         res = json.load(f)
                     if res["status"] in ("start_in_collision", "goal_in_collision"):
@@ -105,8 +109,8 @@ def summarize(out, sets):
                     valid += 1
                 else:
                     invalid.append(i)
-            if not times and variant.startswith("ompl") and solved == 0 and colliding == 0:
-                continue
+            if not seen:
+                continue  # this planner was not run on the set
             rows.append({"set": name, "planner": variant, "problems": len(ids), "start_goal_colliding": colliding,
                          "solved": solved, "valid": valid, "invalid_problems": invalid,
                          "median_us": quantile(times, 0.5), "p95_us": quantile(times, 0.95),
