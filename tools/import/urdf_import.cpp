@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <functional>
 #include <memory>
@@ -731,7 +732,12 @@ UrdfImport import_urdf(const UrdfImportOptions& opt) {
   }
   // Rounded down to 3 significant digits (a step never longer than derived).
   const double e10 = std::pow(10.0, std::floor(std::log10(edge)) - 2.0);
-  edge = std::floor(edge / e10) * e10;
+  edge = std::floor(edge / e10 + 1e-9) * e10;
+  {
+    char digits[32];
+    std::snprintf(digits, sizeof digits, "%.3g", edge);  // the 3 digits as written, not floor's rounding
+    edge = std::strtod(digits, nullptr);
+  }
   nlohmann::json planner = {{"edge_resolution", edge}};
   const double scale = edge / 0.01;
   if (sah) {
