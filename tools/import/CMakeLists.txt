@@ -1,10 +1,11 @@
 # The importers (handplan import-urdf, import-moveit; docs/URDF.md): URDF and
 # SRDF robots, MoveIt planning scenes. Host only and optional: built when
-# Debian's liburdfdom-dev, libtinyxml2-dev and libyaml-cpp-dev are found (not
-# in cross or sanitizer builds); the handplan command then has the two
-# subcommands.
+# Debian's liburdfdom-dev, libtinyxml2-dev and libyaml-cpp-dev are found; the
+# handplan command then has the two subcommands.
+# Off in cross builds (no host libraries there) and in the sanitizer build
+# (its suites are the core's; the importers' libraries are not instrumented).
 set(_hp_import_default ON)
-if(CMAKE_CROSSCOMPILING)
+if(CMAKE_CROSSCOMPILING OR HANDPLAN_SANITIZE)
   set(_hp_import_default OFF)
 endif()
 option(HANDPLAN_BUILD_IMPORT "Build the URDF and MoveIt importers when their libraries are found" ${_hp_import_default})
