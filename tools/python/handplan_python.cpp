@@ -211,7 +211,7 @@ class Scenario {
       DofVector w(q.size());
       const auto& wp = doc["path"][static_cast<std::size_t>(i)];
       for (int d = 0; d < s_->robot->arm_dofs; ++d) w[d] = wp["arm"][static_cast<std::size_t>(d)].get<double>();
-      for (int d = 0; d < handplan::kHandDofs; ++d) {
+      for (int d = 0; d < s_->robot->hand_dofs; ++d) {  // none on an arm-only robot
         w[s_->robot->arm_dofs + d] = wp["hand"][static_cast<std::size_t>(d)].get<double>();
       }
       written.push_back(w);
