@@ -27,6 +27,7 @@
 #include "child_process.hpp"
 #include "naturalness.hpp"
 #include "ompl_query.hpp"
+#include "result_io.hpp"
 #include "run_planner.hpp"
 #include "view_page.hpp"
 
@@ -52,6 +53,7 @@ struct Options {
   std::string plot;      // SVG of the summary table
   std::string view_run;  // the viewer's page of the first run of handplan's first planner
   std::string three_dir;
+  std::string paths;  // non-empty: every solved run's path as DIR/<scenario>-<planner>-<seed>.json
 };
 
 std::string stem(const std::string& path) {
@@ -136,7 +138,7 @@ hp::CheckerKind checker_kind(const std::string& name) {
 
 ob::RunRecord run_handplan(const hp::io::ScenarioFile& s, const std::string& planner, std::uint64_t seed,
                            int* exit_code, const std::string& view_file, const std::string& three_dir,
-                           hp::CheckerKind checker) {
+                           hp::CheckerKind checker, const std::string& paths_dir) {
   hp::PlannerParams params = s.params;
   params.checker = checker;
   params.seed = seed;
@@ -171,6 +173,13 @@ ob::RunRecord run_handplan(const hp::io::ScenarioFile& s, const std::string& pla
   rec.main_cpu_us = rec.cpu_us;  // one thread
   rec.checks = run.result.collision_checks;
   rec.nodes = run.result.nodes;
+  if (rec.solved && !paths_dir.empty()) {
+    std::ofstream f(paths_dir + "/" + stem(s.path) + "-" + planner + "-" + std::to_string(seed) + ".json");
+    f << nlohmann::json{{"scenario", s.name}, {"planner", planner}, {"seed", seed},
+                        {"path", hp::io::path_json(s, run.result.path.data(), run.result.path.size())}}
+             .dump(1)
+      << "\n";
+  }
   if (rec.solved) {
     rec.path_length = run.result.path_length;
     if (planner == "pmd") rec.dimension = run.result.dimension;
@@ -185,6 +194,7 @@ ob::RunRecord run_ompl(const hp::io::ScenarioFile& s, const std::string& planner
                        const Options& opt) {
   ob::OmplSettings settings;
   settings.time_limit_s = opt.time_limit_s;
+  if (!opt.paths.empty()) settings.path_file = opt.paths + "/" + stem(s.path) + "-" + planner + "-" + std::to_string(seed) + ".json";
   hp::PlannerParams params = s.params;
   params.checker = checker_kind(opt.checker);
   const auto t0 = std::chrono::steady_clock::now();
@@ -282,7 +292,8 @@ int run(const Options& opt) {
         const std::uint64_t seed = opt.seed + static_cast<std::uint64_t>(i);
         if (hp::io::known_planner(planner)) {
           int code = kExitOk;
-          pr.runs.push_back(run_handplan(s, planner, seed, &code, view_pending ? opt.view_run : "", three_dir, checker_kind(opt.checker)));
+          pr.runs.push_back(run_handplan(s, planner, seed, &code, view_pending ? opt.view_run : "", three_dir,
+                                         checker_kind(opt.checker), opt.paths));
           view_pending = false;
           if (code != kExitOk) return code;
         } else {
@@ -347,6 +358,7 @@ int main(int argc, char** argv) {
   app.add_flag("--json", opt.json, "Print the summary rows as one JSON array (handplan bench --json's keys)");
   app.add_option("--log", opt.log, "OMPL benchmark log (one per scenario: FILE-<scenario>.log when several)");
   app.add_option("--csv", opt.csv, "CSV of every run");
+  app.add_option("--paths", opt.paths, "A folder: every solved run's path as <scenario>-<planner>-<seed>.json, for handplan validate");
   app.add_option("--time-limit", opt.time_limit_s, "OMPL: seconds per query")->check(CLI::PositiveNumber);
   app.add_option("--planners", opt.planners, "Planners to run")->delimiter(',');
   app.add_option("--checker", opt.checker,
