@@ -45,7 +45,7 @@ if(HANDPLAN_BUILD_TOOLS)
   # it is a target binary, so it runs through the same emulator as the tests.
   list(JOIN CMAKE_CROSSCOMPILING_EMULATOR " " _hp_emulator)
   string(STRIP "${_hp_emulator} $<TARGET_FILE:handplan>" _hp_cli)
-  target_compile_definitions(handplan_tests_tools PRIVATE HANDPLAN_CLI="${_hp_cli}")
+  target_compile_definitions(handplan_tests_tools PRIVATE HANDPLAN_CLI="${_hp_cli}" HANDPLAN_PROJECT_VERSION="${PROJECT_VERSION}")
   add_dependencies(handplan_tests_tools handplan)
   # handplan-controller's arguments and outcomes (test_hostile_input.cpp).
   string(STRIP "${_hp_emulator} $<TARGET_FILE:handplan-controller>" _hp_controller)

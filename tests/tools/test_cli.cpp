@@ -7,6 +7,7 @@
 #include <string>
 
 #include "command.hpp"
+#include "handplan/geometry/simd.hpp"
 #include "test_support.hpp"
 
 namespace test = handplan::test;
@@ -30,6 +31,14 @@ nlohmann::json load(const std::string& path) {
 }
 
 }  // namespace
+
+TEST_CASE("handplan --version: the project version and the batched checker's vector ISA") {
+  const auto r = run("--version");
+  CHECK(r.exit_code == 0);
+  CHECK(r.out.find(HANDPLAN_PROJECT_VERSION) == 0);
+  CHECK(r.out.find(std::string("(batched checker: ") + handplan::simd::kIsaName + ", " +
+                   std::to_string(handplan::simd::kWidth) + " lanes") != std::string::npos);
+}
 
 TEST_CASE("handplan check: both paper scenarios have free start and goal") {
   for (const char* name : {"iros09-scenario1", "iros09-scenario2"}) {

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "commands.hpp"
+#include "handplan/geometry/simd.hpp"
 #include "json_reader.hpp"
 #include "output_file.hpp"
 
@@ -31,7 +32,11 @@ bool unknown_subcommand(CLI::App& app, int argc, char** argv) {
 int main(int argc, char** argv) {
   CLI::App app{"handplan: a heap-free PMD-subspace motion planner for anthropomorphic hand-arm systems"};
   app.require_subcommand(1);
-  app.set_version_flag("--version", std::string(HANDPLAN_CLI_VERSION));
+  // The version, and the vector ISA the batched checker was built for
+  // (HANDPLAN_HOST_ISA; docs/COLLISION.md, "Batched checks").
+  app.set_version_flag("--version", std::string(HANDPLAN_CLI_VERSION) + " (batched checker: " +
+                                        handplan::simd::kIsaName + ", " + std::to_string(handplan::simd::kWidth) +
+                                        " lanes per SIMD operation)");
   handplan::cli::add_check_command(app);
   handplan::cli::add_plan_command(app);
   handplan::cli::add_bench_command(app);
