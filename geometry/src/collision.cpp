@@ -1,5 +1,6 @@
 #include "handplan/geometry/collision.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "ccd_support.hpp"
@@ -102,8 +103,49 @@ int vertex_count(const Shape& shape) noexcept {
 
 }  // namespace
 
+namespace {
+// The largest ball around c inside the hull of the shape's vertices: along
+// every direction n the hull lies in the slab [min v.n, max v.n], so c's
+// distance to the slab's sides bounds the ball; over the normals of every
+// vertex triple this includes every facet's normal, where the bound is the
+// distance to the facet itself, and no direction bounds it below the true
+// radius (the ball is inside every slab). O(n^4) for n <= kMaxHullVertices,
+// once per shape at load. 0 when the hull is flat or c is not inside.
+double hull_inner_radius(const Shape& shape, const Vec3& c) noexcept {
+  const int n = vertex_count(shape);
+  if (n < 4) return 0.0;
+  const Vec3* v = shape.vertices.data();
+  double scale = 0.0;
+  for (int i = 0; i < n; ++i) scale = std::max(scale, (v[i] - c).norm());
+  double r = scale;
+  for (int i = 0; i < n; ++i) {
+    for (int j = i + 1; j < n; ++j) {
+      for (int k = j + 1; k < n; ++k) {
+        Vec3 normal = (v[j] - v[i]).cross(v[k] - v[i]);
+        const double len = normal.norm();
+        if (!(len > 1e-12 * scale * scale)) continue;  // (nearly) collinear: no plane
+        normal /= len;
+        double lo = v[0].dot(normal), hi = lo;
+        for (int m = 1; m < n; ++m) {
+          const double h = v[m].dot(normal);
+          lo = std::min(lo, h);
+          hi = std::max(hi, h);
+        }
+        const double h = c.dot(normal);
+        r = std::min(r, std::min(h - lo, hi - h));
+        if (!(r > 0.0)) return 0.0;
+      }
+    }
+  }
+  // Against the rounding of the dot products (~1e-16 of scale each).
+  r -= 1e-9 * scale;
+  return r > 0.0 ? r : 0.0;
+}
+}  // namespace
+
 void finalize_shape(Shape& shape) noexcept {
   shape.hull_radius = -1.0;
+  shape.hull_inner_radius = 0.0;
   shape.soa_count = 0;
   if (shape.type != ShapeType::Convex) return;
   const int n = vertex_count(shape);
@@ -117,6 +159,7 @@ void finalize_shape(Shape& shape) noexcept {
   const BoundingSphere b = bounding_sphere(shape);
   shape.hull_center = b.center;
   shape.hull_radius = b.radius;
+  shape.hull_inner_radius = hull_inner_radius(shape, b.center);
 }
 
 BoundingSphere bounding_sphere(const Shape& shape) noexcept {
@@ -178,6 +221,26 @@ double segment_segment_distance_sq(const Vec3& p0, const Vec3& p1, const Vec3& q
     best = inner < best ? inner : best;
   }
   return best;
+}
+
+BoundingSphere inner_ball(const Shape& shape) noexcept {
+  BoundingSphere b;
+  double r = 0.0;
+  switch (shape.type) {
+    case ShapeType::Sphere: r = shape.radius; break;
+    case ShapeType::Capsule: r = shape.radius; break;
+    case ShapeType::Cylinder: r = std::min(shape.radius, shape.half_length); break;
+    case ShapeType::Box: r = shape.half_extents.minCoeff(); break;
+    case ShapeType::Convex:
+      // Only a finalized hull knows its inner ball (hull_radius >= 0).
+      if (shape.hull_radius >= 0.0) {
+        b.center = shape.hull_center;
+        b.radius = shape.hull_inner_radius;
+      }
+      return b;
+  }
+  b.radius = std::max(0.0, r - 1e-9 * bounding_sphere(shape).radius);
+  return b;
 }
 
 bool shapes_intersect(const PlacedShape& a, const PlacedShape& b, CollisionStats* stats) noexcept {
@@ -308,6 +371,16 @@ bool shapes_intersect(const PlacedShape& a_in, const PlacedShape& b_in, const Cc
   if (closed) {
     if (stats != nullptr) ++stats->closed_form;
     return hit;
+  }
+  // Contact proven by the inner balls (inside the shapes): no libccd run.
+  const BoundingSphere ia = inner_ball(*a.shape);
+  const BoundingSphere ib = inner_ball(*b.shape);
+  if (ia.radius > 0.0 && ib.radius > 0.0) {
+    const double inner = ia.radius + ib.radius + a.margin + b.margin;
+    if ((a.pose.apply(ia.center) - b.pose.apply(ib.center)).squaredNorm() <= inner * inner) {
+      if (stats != nullptr) ++stats->inner_accepts;
+      return true;
+    }
   }
   Vec3 found = Vec3::Zero();
   const bool ccd_hit = detail::ccd_shapes_intersect(a, ba, b, bb, settings, stats, axis != nullptr ? &found : nullptr);

@@ -118,6 +118,7 @@ void finish(RefShape& r) {
     Vec3 sum = Vec3::Zero();
     for (int i = 0; i < r.shape.vertex_count; ++i) sum += r.shape.vertices[static_cast<std::size_t>(i)];
     r.interior = sum / r.shape.vertex_count;
+    finalize_shape(r.shape);  // as the loaders do: the hull's inner ball, its coordinate arrays
   }
 }
 
@@ -983,6 +984,63 @@ TEST_CASE("bounding spheres hold their shapes and reject far pairs") {
       CHECK(st.ccd_calls == 0);
     }
   }
+}
+
+TEST_CASE("inner balls lie inside their shapes and prove contact without libccd") {
+  Rng rng(handplan::test::sweep_seed(1) + 707);
+  const int count = handplan::test::sweep_count(40);
+  for (ShapeType type : kTypes) {
+    for (int k = 0; k < count; ++k) {
+      RefShape r = random_shape(rng, type);
+      finalize_shape(r.shape);
+      const BoundingSphere in = inner_ball(r.shape);
+      CAPTURE(static_cast<int>(type));
+      REQUIRE(in.radius > 0.0);  // random_shape's shapes are solid
+      // Every point of the ball is inside the solid (the reference's exact distance).
+      CHECK(ref_local_dist(r, in.center) == 0.0);
+      for (int j = 0; j < 100; ++j) CHECK(ref_local_dist(r, in.center + in.radius * random_unit(rng)) == 0.0);
+      // Not much smaller than the largest ball about that centre.
+      double largest = 0.0;
+      const Shape& sh = r.shape;
+      switch (type) {
+        case ShapeType::Sphere: largest = sh.radius; break;
+        case ShapeType::Capsule: largest = sh.radius; break;
+        case ShapeType::Cylinder: largest = std::min(sh.radius, sh.half_length); break;
+        case ShapeType::Box: largest = sh.half_extents.minCoeff(); break;
+        case ShapeType::Convex:
+          largest = 1e300;
+          for (const Facet& f : r.facets) largest = std::min(largest, f.offset - f.normal.dot(in.center));
+          break;
+      }
+      CHECK(in.radius <= largest);
+      CHECK(in.radius >= largest - 1e-8 * bounding_sphere(sh).radius);
+      // Two copies whose inner balls (with the margins) just meet: contact,
+      // proven before libccd, where libccd is the narrow phase.
+      RefShape other = random_shape(rng, ShapeType::Convex);
+      finalize_shape(other.shape);
+      const BoundingSphere io = inner_ball(other.shape);
+      const Vec3 dir = random_unit(rng);
+      const double d = 0.999 * (in.radius + io.radius + r.margin + other.margin);
+      other.pose.R = Mat3::Identity();
+      other.pose.t = r.pose.apply(in.center) + dir * d - io.center;
+      CollisionStats st;
+      CHECK(shapes_intersect(r.placed(), other.placed(), &st));
+      if (pair_needs_ccd(type, ShapeType::Convex)) {
+        CHECK(st.inner_accepts == 1);
+        CHECK(st.ccd_calls == 0);
+      }
+    }
+  }
+  // A flat hull has no inner ball, so no proof by it.
+  Shape flat;
+  flat.type = ShapeType::Convex;
+  flat.vertex_count = 4;
+  flat.vertices[0] = Vec3(0, 0, 0);
+  flat.vertices[1] = Vec3(0.01, 0, 0);
+  flat.vertices[2] = Vec3(0, 0.01, 0);
+  flat.vertices[3] = Vec3(0.01, 0.01, 0);
+  finalize_shape(flat);
+  CHECK(inner_ball(flat).radius == 0.0);
 }
 
 TEST_CASE("closed forms: margins, touching counts, the shape's local pose is not applied again") {

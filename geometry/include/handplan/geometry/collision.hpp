@@ -26,6 +26,7 @@ struct CollisionStats {
                                       // prove it (counted as collision, see docs/COLLISION.md)
   std::uint64_t axis_rejects = 0;     // proven apart by separated_along() before the narrow phase
   std::uint64_t line_rejects = 0;     // self pairs whose capsules' lines are apart (before the segments)
+  std::uint64_t inner_accepts = 0;    // proven in contact by the inner balls (before libccd)
   // Batched checks (CollisionWorld::batch_free), per pair and lane:
   std::uint64_t lane_narrow = 0;      // left for the narrow phase (separating axes, then exact)
 };
@@ -43,6 +44,13 @@ struct BoundingSphere {
   Vec3 center = Vec3::Zero();
   double radius = 0.0;
 };
+
+// A ball inside the shape, in its own frame, margin excluded, centred on the
+// bounding sphere's centre: two placed shapes whose inner balls (inflated by
+// the margins) meet are in contact. Sphere: itself; capsule, cylinder, box:
+// the largest centred ball; hull: hull_inner_radius (finalize_shape), 0 when
+// not finalized. Shrunk by 1e-9 of the bounding radius against rounding.
+BoundingSphere inner_ball(const Shape& shape) noexcept;
 BoundingSphere bounding_sphere(const Shape& shape) noexcept;
 
 // True when the two (inflated) shapes intersect or touch.

@@ -36,6 +36,10 @@ struct Shape {
   // every call); radius < 0: not computed, derived on each call instead.
   Vec3 hull_center = Vec3::Zero();
   double hull_radius = -1.0;
+  // The radius of a ball around hull_center inside the hull, also filled by
+  // finalize_shape() (0: none, e.g. a flat hull): the narrow phase's proof of
+  // contact (inner_ball).
+  double hull_inner_radius = 0.0;
   // The hull's vertices again, one array per coordinate, also filled by
   // finalize_shape(): the separating-axis proof's support loop reads them two
   // at a time (SSE2 / NEON). soa_count != vertex_count: not filled, the loop
