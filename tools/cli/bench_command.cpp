@@ -1,4 +1,4 @@
-// handplan bench [SCENARIO...] [--planners pmd,prm,rrtc] [--modes lazy] [--runs N] [--json]
+// handplan bench [SCENARIO...] [--planners a,b,...] [--modes lazy] [--runs N] [--json]
 // Runs seeds 1..N per scenario, planner and mode in this one process. A run
 // that fills a buffer (capacity_exhausted) counts as unsolved in its row
 // (`capacity_exhausted_runs`); the command then exits 3 after printing every row.
@@ -17,7 +17,7 @@ namespace {
 
 struct BenchOptions {
   std::vector<std::string> scenarios;
-  std::vector<std::string> planners{"pmd", "prm", "rrtc"};
+  std::vector<std::string> planners = io::planner_name_list();
   std::vector<std::string> modes{"lazy"};
   int runs = 20;
   bool json = false;
@@ -53,7 +53,7 @@ int run_bench(BenchOptions opt) {
   nlohmann::json rows = nlohmann::json::array();
   bool any_capacity = false;  // some run filled a buffer: exit 3 after every row is printed
   if (!opt.json) {
-    std::cout << std::left << std::setw(20) << "scenario" << std::setw(6) << "plan" << std::setw(6) << "mode"
+    std::cout << std::left << std::setw(20) << "scenario" << std::setw(12) << "planner" << std::setw(6) << "mode"
               << std::right << std::setw(6) << "runs" << std::setw(8) << "success" << std::setw(12) << "median ms"
               << std::setw(12) << "p95 ms" << std::setw(8) << "nodes" << std::setw(10) << "checks" << std::setw(9)
               << "length" << std::setw(8) << "j" << "  paper\n";
@@ -113,20 +113,20 @@ int run_bench(BenchOptions opt) {
                               {"median_nodes", quantile(nodes, 0.5)},
                               {"median_checks", quantile(checks, 0.5)},
                               {"median_path_length", lengths.empty() ? nlohmann::json(nullptr) : nlohmann::json(quantile(lengths, 0.5))},
-                              {"median_dimension", dims.empty() || planner != "pmd" ? nlohmann::json(nullptr) : nlohmann::json(quantile(dims, 0.5))},
+                              {"median_dimension", dims.empty() || !io::reports_dimension(planner) ? nlohmann::json(nullptr) : nlohmann::json(quantile(dims, 0.5))},
                               {"naturalness_mean", naturalness.paths == 0 ? nlohmann::json(nullptr) : nlohmann::json(naturalness.mean())},
                               {"naturalness_max", naturalness.paths == 0 ? nlohmann::json(nullptr) : nlohmann::json(naturalness.max)},
                               {"capacity_exhausted_runs", capacity_runs}};
         any_capacity = any_capacity || capacity_runs > 0;
         rows.push_back(row);
         if (!opt.json) {
-          std::cout << std::left << std::setw(20) << stem(file) << std::setw(6) << planner << std::setw(6) << mode
+          std::cout << std::left << std::setw(20) << stem(file) << std::setw(12) << planner << std::setw(6) << mode
                     << std::right << std::setw(6) << opt.runs << std::setw(8) << std::fixed << std::setprecision(2)
                     << rate << std::setw(12) << std::setprecision(3) << quantile(times, 0.5) / 1000.0 << std::setw(12)
                     << quantile(times, 0.95) / 1000.0 << std::setw(8) << std::setprecision(0) << quantile(nodes, 0.5)
                     << std::setw(10) << quantile(checks, 0.5) << std::setw(9) << std::setprecision(3)
                     << (lengths.empty() ? std::nan("") : quantile(lengths, 0.5)) << std::setw(8) << std::setprecision(1)
-                    << (dims.empty() || planner != "pmd" ? std::nan("") : quantile(dims, 0.5)) << "  " << paper_time(stem(file))
+                    << (dims.empty() || !io::reports_dimension(planner) ? std::nan("") : quantile(dims, 0.5)) << "  " << paper_time(stem(file))
                     << "\n";
         }
       }
@@ -142,7 +142,7 @@ void add_bench_command(CLI::App& app) {
   auto opt = std::make_shared<BenchOptions>();
   CLI::App* cmd = app.add_subcommand("bench", "Run seeds 1..N per scenario and planner; report medians and p95");
   cmd->add_option("scenarios", opt->scenarios, "Scenario files (default: both paper scenarios)");
-  cmd->add_option("--planners", opt->planners, "Planners to run: pmd, prm, rrtc")->delimiter(',');
+  cmd->add_option("--planners", opt->planners, "Planners to run: " + io::planner_names())->delimiter(',');
   cmd->add_option("--modes", opt->modes, "Edge modes: paper, lazy")->delimiter(',')->check(CLI::IsMember({"paper", "lazy"}));
   cmd->add_option("--runs", opt->runs, "Seeds 1..N")->check(CLI::PositiveNumber);
   cmd->add_flag("--json", opt->json, "Print one JSON array of rows on stdout");

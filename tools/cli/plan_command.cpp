@@ -1,4 +1,4 @@
-// handplan plan SCENARIO [--planner pmd|prm|rrtc] [--mode paper|lazy] [--seed N] [--json] [--out FILE]
+// handplan plan SCENARIO [--planner NAME] [--mode paper|lazy] [--seed N] [--json] [--out FILE]
 #include <fstream>
 #include <iomanip>
 #include <iostream>
@@ -13,7 +13,7 @@ namespace {
 
 struct PlanOptions {
   std::string scenario;
-  std::string planner = "pmd";
+  std::string planner = io::default_planner();
   std::string mode;
   long long seed = -1;
   bool json = false;
@@ -32,9 +32,10 @@ void print_summary(const io::ScenarioFile& s, const io::PlanRun& run, const io::
   const PlanResult& r = run.result;
   std::cout << "scenario " << s.name << ": " << (r.solved ? "solved" : "not solved") << " (" << status_name(r.status)
             << ") by " << meta.planner << " (" << meta.mode << " edges, seed " << meta.seed << ")\n";
-  if (meta.planner == "pmd") {
-    std::cout << "  dimension j = " << r.dimension << " of " << s.robot->pmd.dims << ", k_max = " << r.k_max
-              << " arm configurations" << (r.box_grown ? ", PMD box grown to hold start/goal" : "") << "\n";
+  if (io::reports_dimension(meta.planner)) {
+    std::cout << "  dimension j = " << r.dimension << " of " << s.robot->pmd.dims;
+    if (r.k_max > 0) std::cout << ", k_max = " << r.k_max << " arm configurations";
+    std::cout << (r.box_grown ? ", PMD box grown to hold start/goal" : "") << "\n";
   }
   std::cout << "  roadmap: " << r.nodes << " nodes, " << r.edges << " edges; " << r.collision_checks
             << " collision checks; " << std::fixed << std::setprecision(3) << run.time_us / 1000.0 << " ms\n";
@@ -98,8 +99,9 @@ void add_plan_command(CLI::App& app) {
   auto opt = std::make_shared<PlanOptions>();
   CLI::App* cmd = app.add_subcommand("plan", "Plan a scenario and print the result (formats: docs/FORMATS.md)");
   cmd->add_option("scenario", opt->scenario, "Scenario file (handplan-scenario/1 JSON)")->required();
-  cmd->add_option("--planner", opt->planner, "pmd (the paper's FIND PATH), prm or rrtc (full-space baselines)")
-      ->check(CLI::IsMember({"pmd", "prm", "rrtc"}));
+  std::string help = "The planner (default " + std::string(io::default_planner()) + "):";
+  for (const io::PlannerInfo& p : io::planner_infos()) help += std::string("\n  ") + p.name + ": " + p.summary;
+  cmd->add_option("--planner", opt->planner, help)->check(CLI::IsMember(io::planner_name_list()));
   cmd->add_option("--mode", opt->mode, "Edge checking: paper (when added) or lazy (along candidate paths)")
       ->check(CLI::IsMember({"paper", "lazy"}));
   cmd->add_option("--seed", opt->seed, "Random seed (overrides planner.seed)")->check(CLI::NonNegativeNumber);

@@ -75,6 +75,7 @@ void read_planner_block(JsonObject& p, PlannerParams& pp, bool* seed_given) {
   if (pp.prm_radius < 0.0) p.fail("prm_radius", "a non-negative radius (0: k nearest only)");
   pp.prm_batch = static_cast<int>(positive_int("prm_batch", pp.prm_batch));
   pp.rrt_step = positive("rrt_step", pp.rrt_step);
+  pp.connect_stall = static_cast<int>(positive_int("connect_stall", pp.connect_stall));
   p.reject_unknown_keys();
 }
 

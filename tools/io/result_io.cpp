@@ -1,6 +1,7 @@
 #include "result_io.hpp"
 
 #include "contact_text.hpp"
+#include "run_planner.hpp"
 
 namespace handplan::io {
 
@@ -13,7 +14,7 @@ nlohmann::json result_json(const ScenarioFile& s, const CollisionWorld& world, c
   out["seed"] = meta.seed;
   out["solved"] = r.solved;
   out["status"] = status_name(r.status);
-  out["dimension"] = (meta.planner == "pmd" && r.solved) ? nlohmann::json(r.dimension) : nlohmann::json(nullptr);
+  out["dimension"] = (reports_dimension(meta.planner) && r.solved) ? nlohmann::json(r.dimension) : nlohmann::json(nullptr);
   out["nodes"] = r.nodes;
   out["edges"] = r.edges;
   out["collision_checks"] = r.collision_checks;

@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "contact_text.hpp"
+#include "handplan/planner/pmd_connect.hpp"
 #include "handplan/planner/pmd_planner.hpp"
 #include "handplan/planner/prm_planner.hpp"
 #include "handplan/planner/rrt_connect.hpp"
@@ -41,12 +42,48 @@ PlanRun& run_one(const ScenarioFile& s, const PlannerParams& params) {
 
 }  // namespace
 
-bool known_planner(const std::string& name) { return name == "pmd" || name == "prm" || name == "rrtc"; }
-const char* planner_names() { return "pmd, prm, rrtc"; }
+const std::vector<PlannerInfo>& planner_infos() {
+  static const std::vector<PlannerInfo> infos{
+      {"pmd", "the paper's FIND PATH (PMD-subspace roadmap, the arm on the start-goal line)", true},
+      {"pmd-connect", "RRT-Connect with the hand in the PMD subspace SC^j and the arm free", true},
+      {"prm", "full-space PRM baseline", false},
+      {"rrtc", "full-space RRT-Connect baseline", false},
+  };
+  return infos;
+}
+
+std::vector<std::string> planner_name_list() {
+  std::vector<std::string> names;
+  for (const PlannerInfo& p : planner_infos()) names.emplace_back(p.name);
+  return names;
+}
+
+bool known_planner(const std::string& name) {
+  for (const PlannerInfo& p : planner_infos()) {
+    if (name == p.name) return true;
+  }
+  return false;
+}
+
+std::string planner_names() {
+  std::string out;
+  for (const PlannerInfo& p : planner_infos()) out += (out.empty() ? "" : ", ") + std::string(p.name);
+  return out;
+}
+
+bool reports_dimension(const std::string& planner) {
+  for (const PlannerInfo& p : planner_infos()) {
+    if (planner == p.name) return p.reports_dimension;
+  }
+  return false;
+}
+
+const char* default_planner() { return "pmd"; }
 
 PlanRun& run_planner(const ScenarioFile& s, const std::string& planner, const PlannerParams& params) {
   if (planner == "prm") return run_one<PrmPlanner<>>(s, params);
   if (planner == "rrtc") return run_one<RrtConnectPlanner<>>(s, params);
+  if (planner == "pmd-connect") return run_one<PmdConnectPlanner<>>(s, params);
   return run_one<PmdPlanner<>>(s, params);
 }
 

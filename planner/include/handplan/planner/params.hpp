@@ -51,7 +51,10 @@ struct PlannerParams {
   // Full-space baselines (prm_planner.hpp, rrt_connect.hpp); FIND PATH ignores these.
   double prm_radius = 0.0;      // PRM: longest edge tried (normalized units); 0 = no limit, k nearest only
   int prm_batch = 50;           // PRM: nodes added between two searches
-  double rrt_step = 0.1;        // RRT-Connect: extension step (normalized units)
+  double rrt_step = 0.1;        // RRT-Connect and pmd-connect: extension step (normalized units)
+  // pmd-connect (pmd_connect.hpp): stage j ends after connect_stall * j
+  // hand-caused failed extensions (docs/PLANNER.md, "pmd-connect").
+  int connect_stall = 20;
 };
 
 }  // namespace handplan

@@ -1,0 +1,502 @@
+// pmd-connect: a bidirectional RRT-Connect search (as rrt_connect.hpp) whose
+// hand lives in the PMD subspace SC^j of HAND MOTION (hand_motion.hpp) and
+// whose arm samples its whole normalized range: the paper's subspace without
+// FIND PATH's arm tube. docs/PLANNER.md ("pmd-connect") has the decisions and
+// their measurements.
+//
+// Samples. Stage j < H: the arm uniform in [0,1]^a, the hand s uniform in
+// [0,1]^j mapped by HAND MOTION (s -> e -> glove), redrawn while its 13 DOF
+// leave their ranges. Stage H: the arm as before, the hand uniform over the
+// whole glove cube [0,1]^H, as the full-space RRT-Connect samples it (W^H does
+// not cover the glove cube, so this and not SC^H makes the last stage
+// probabilistically complete). Nodes are stored in planning coordinates (arm +
+// H glove), so the straight lines, the checker and the smoothing are the other
+// planners'. SC^j is a parallelotope through start and goal; a straight
+// segment between two of its points stays in it, and SC^j ⊂ SC^(j+1), so the
+// trees of one stage are trees of the next and every shortcut of a path found
+// at stage j keeps its hand in SC^j.
+//
+// Raising j (`planner.connect_stall`): every trapped extension whose new
+// configuration collides is classified by the robot shape that hit: a shape
+// moved by a hand DOF (a finger, the thumb), a hand self-collision or a hand
+// DOF out of range is hand-caused; the arm's links and the palm (moved by arm
+// DOFs only) are arm-caused. Stage j ends after connect_stall * j hand-caused
+// failures: a larger subspace can only help where the hand is in the way,
+// while arm-caused failures are met by the arm's free sampling at any j.
+// Trying the straight start -> goal segment first costs a few checks when
+// it is blocked (bisection order) and is the whole plan when it is free.
+//
+// Incremental like FIND PATH: begin() checks the query, step(budget) works
+// until about `budget` checks more are spent; one unit is a sample, one new
+// configuration's check, a piece of a segment check (paused and resumed at the
+// step's allowance), one smoothing attempt's checks; a unit without a check
+// counts as one. plan() = begin() + step(0). Limits as the full-space
+// baselines (full_space.hpp): node limit, max_trials * node-limit iterations
+// (NoPath), max_checks (BudgetExhausted), cancel (Cancelled); a found path is
+// always smoothed and returned. Allocation-free and exception-free after
+// construction; ~0.8 MB at the default capacity: make it static or allocate
+// it once.
+#pragma once
+
+#include <array>
+#include <atomic>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+
+#include "handplan/config/capacities.hpp"
+#include "handplan/planner/full_space.hpp"
+#include "handplan/planner/hand_motion.hpp"
+#include "handplan/planner/local_planner.hpp"
+#include "handplan/planner/params.hpp"
+#include "handplan/planner/plan_result.hpp"
+#include "handplan/planner/planning_space.hpp"
+#include "handplan/planner/query.hpp"
+#include "handplan/planner/rng.hpp"
+#include "handplan/planner/smoothing.hpp"
+
+namespace handplan {
+
+// Draws of s per hand sample before the last one is used as it is (the
+// checker then rejects it as joint_range): SC^j leaves the hand's ranges for
+// about 14-48% of s, so 64 draws all failing has probability below 1e-20.
+inline constexpr int kConnectHandDraws = 64;
+
+// What a trapped extension's failed check was caused by (docs/PLANNER.md).
+enum class FailureCause : std::uint8_t { Hand, Arm, Segment };
+inline constexpr int kFailureCauses = 3;
+
+template <int MaxNodes = kRoadmapNodes>
+class PmdConnectPlanner {
+  static_assert(MaxNodes >= 2, "two trees need room for their roots");
+
+ public:
+  static constexpr int kMaxNodes = MaxNodes;
+
+  Status init(const RobotModel* robot, const Scene* scene) noexcept {
+    phase_ = Phase::Idle;
+    const Status st = checker_.init(robot, scene);
+    if (st == Status::Ok) mark_hand_shapes();
+    return st;
+  }
+  Status set_scene(const Scene* scene) noexcept { return checker_.set_scene(scene); }
+  ConfigChecker& checker() noexcept { return checker_; }
+  const HandMotion& hand_motion() const noexcept { return hand_motion_; }
+
+  Status plan(const PlanRequest& request, PlanResult& result) noexcept {
+    Status st = begin(request, result);
+    while (st == Status::InProgress) st = step(result, 0);
+    return st;
+  }
+  Status begin(const PlanRequest& request, PlanResult& result) noexcept;
+  Status step(PlanResult& result, std::int64_t check_budget) noexcept;
+  bool in_progress() const noexcept { return phase_ != Phase::Idle && phase_ != Phase::Done; }
+
+  // The trees of the last query (tree 0 from the start, tree 1 from the goal):
+  // node i's configuration, its parent's index in the same tree (-1: root)
+  // and the stage j it was added at (0: a root).
+  int tree_size(int tree) const noexcept { return size_[at(tree)]; }
+  const DofVector& tree_node(int tree, int i) const noexcept { return q_[slot(tree, i)]; }
+  int tree_parent(int tree, int i) const noexcept { return parent_[slot(tree, i)]; }
+  int tree_stage(int tree, int i) const noexcept { return stage_[slot(tree, i)]; }
+  // Trapped extensions of stage j (1..H) by cause, over the last query.
+  std::int64_t failures(int j, FailureCause cause) const noexcept {
+    return failures_[static_cast<std::size_t>(j - 1)][static_cast<std::size_t>(cause)];
+  }
+  // Stage j's top: the last stage (H, or max_dimension when smaller).
+  int top_stage() const noexcept { return top_; }
+
+ private:
+  enum class Phase : std::uint8_t { Idle, Direct, Sample, Extend, Smooth, Done };
+  enum class Outcome : std::uint8_t { Pending, Trapped, Advanced, Reached };
+  using Local = LocalPlanner<CheckerValidity>;
+
+  // One EXTEND in progress: tree `tree` from its node `from` toward `target`.
+  struct Extension {
+    int tree = 0;
+    int from = 0;
+    bool connecting = false;  // the CONNECT of the other tree (false: the EXTEND toward the sample)
+    bool end_checked = false;
+    bool reaches = false;
+    DofVector x;              // the new configuration
+    SegmentProgress segment;  // from -> x
+  };
+
+  static constexpr std::size_t at(int i) noexcept { return static_cast<std::size_t>(i); }
+  static constexpr std::size_t slot(int tree, int i) noexcept {
+    return static_cast<std::size_t>(tree == 0 ? i : MaxNodes - 1 - i);
+  }
+  int node_count() const noexcept { return size_[0] + size_[1]; }
+  bool cancelled() const noexcept { return req_.cancel != nullptr && req_.cancel->load(std::memory_order_relaxed); }
+  bool over_total_budget() const noexcept {
+    return req_.params.max_checks > 0 && checker_.checks() >= req_.params.max_checks;
+  }
+  DimensionReport& report(PlanResult& result) noexcept { return result.per_dim[static_cast<std::size_t>(j_ - 1)]; }
+
+  void mark_hand_shapes() noexcept;
+  int nearest(int tree, const DofVector& q) const noexcept;
+  void sample(DofVector& x) noexcept;
+  void begin_extension(int tree, int from, bool connecting) noexcept;
+  Outcome extension_unit(PlanResult& result, std::int64_t left, Status* stop) noexcept;
+  void note_failure(PlanResult& result, FailureCause cause) noexcept;
+  Status direct_unit(PlanResult& result, std::int64_t left) noexcept;
+  Status sample_unit(PlanResult& result) noexcept;
+  Status extend_unit(PlanResult& result, std::int64_t left) noexcept;
+  Status found(PlanResult& result) noexcept;
+  Status smooth_unit(PlanResult& result, std::int64_t left) noexcept;
+  Status finish(PlanResult& result, Status st) noexcept;
+
+  ConfigChecker checker_;
+  HandMotion hand_motion_;
+  Rng rng_;
+  RejectionStats rejections_;
+  std::array<bool, kMaxRobotShapes> hand_shape_{};  // moved by some hand DOF
+  std::array<DofVector, MaxNodes> q_{};
+  std::array<std::int32_t, MaxNodes> parent_{};
+  std::array<std::int8_t, MaxNodes> stage_{};
+  std::array<int, 2> size_{};
+  std::array<std::array<std::int64_t, kFailureCauses>, kMaxPmdDims> failures_{};
+
+  // ---- the query in progress ----
+  PlanRequest req_;
+  Phase phase_ = Phase::Idle;
+  int limit_ = 0;                    // node limit
+  int j_ = 1;                        // current stage
+  int top_ = 1;                      // last stage
+  std::int64_t stage_hand_failures_ = 0;
+  std::int64_t iteration_ = 0, max_iterations_ = 0;
+  int a_ = 0;                        // the tree that extends toward the sample this iteration
+  int new_a_ = -1;                   // its new node, the CONNECT's target
+  std::array<int, 2> meet_{{-1, -1}};
+  Extension ext_;
+  DofVector x_start_, x_goal_, target_;
+  SegmentProgress direct_;
+  Local smooth_local_{CheckerValidity{nullptr}};
+  ShortcutRun<static_cast<std::size_t>(kPathCapacity), CheckerValidity, EuclideanDistance> smoothing_;
+};
+
+// ---- implementation ---------------------------------------------------------------
+
+template <int MaxNodes>
+void PmdConnectPlanner<MaxNodes>::mark_hand_shapes() noexcept {
+  const RobotModel& robot = checker_.space().robot();
+  hand_shape_.fill(false);
+  for (int s = 0; s < robot.shape_count; ++s) {
+    bool moved_by_hand = false;
+    for (int f = robot.shapes[at(s)].frame, guard = 0; f >= 0 && guard < kMaxFrames;
+         f = robot.frames[at(f)].parent, ++guard) {
+      moved_by_hand = moved_by_hand || robot.frames[at(f)].dof >= robot.arm_dofs;
+    }
+    hand_shape_[at(s)] = moved_by_hand;
+  }
+}
+
+template <int MaxNodes>
+int PmdConnectPlanner<MaxNodes>::nearest(int tree, const DofVector& q) const noexcept {
+  int best = 0;
+  double best_sq = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < size_[at(tree)]; ++i) {
+    const double d = (q_[slot(tree, i)] - q).squaredNorm();
+    if (d < best_sq) {
+      best_sq = d;
+      best = i;
+    }
+  }
+  return best;
+}
+
+// The arm uniform in [0,1]^a; the hand from SC^j (j < top, or top < H) or the glove cube (j = H).
+template <int MaxNodes>
+void PmdConnectPlanner<MaxNodes>::sample(DofVector& x) noexcept {
+  const PlanningSpace& space = checker_.space();
+  const int a = space.arm_dims();
+  const int h = space.hand_dims();
+  x.resize(a + h);
+  for (int i = 0; i < a; ++i) x[i] = rng_.uniform();
+  if (j_ >= h) {
+    for (int i = 0; i < h; ++i) x[a + i] = rng_.uniform();
+    return;
+  }
+  PmdVector s(j_), e, glove;
+  HandVector hand;
+  for (int draw = 0; draw < kConnectHandDraws; ++draw) {
+    for (int i = 0; i < j_; ++i) s[i] = rng_.uniform();
+    hand_motion_point(hand_motion_, j_, s, e);
+    hand_motion_glove_of(hand_motion_, e, glove);
+    hand_from_glove(hand_motion_.frame, glove, hand);
+    bool inside = true;
+    for (int d = 0; d < kHandDofs; ++d) inside = inside && hand[d] >= 0.0 && hand[d] <= 1.0;
+    if (inside) break;
+  }
+  x.segment(a, h) = glove;
+}
+
+template <int MaxNodes>
+void PmdConnectPlanner<MaxNodes>::begin_extension(int tree, int from, bool connecting) noexcept {
+  ext_.tree = tree;
+  ext_.from = from;
+  ext_.connecting = connecting;
+  ext_.end_checked = false;
+  phase_ = Phase::Extend;
+}
+
+template <int MaxNodes>
+void PmdConnectPlanner<MaxNodes>::note_failure(PlanResult& result, FailureCause cause) noexcept {
+  failures_[static_cast<std::size_t>(j_ - 1)][static_cast<std::size_t>(cause)] += 1;
+  if (cause != FailureCause::Hand || j_ >= top_) return;
+  const PlannerParams& p = req_.params;
+  if (++stage_hand_failures_ < static_cast<std::int64_t>(p.connect_stall) * j_) return;
+  // The stage's budget of hand-caused failures is spent: the next, larger subspace.
+  report(result).components = 2;
+  ++j_;
+  stage_hand_failures_ = 0;
+  result.dims_tried = j_;
+  report(result).j = j_;
+}
+
+// One unit of an EXTEND: the new configuration's check, or a piece of its
+// segment check. Pending while the segment is unfinished.
+template <int MaxNodes>
+typename PmdConnectPlanner<MaxNodes>::Outcome PmdConnectPlanner<MaxNodes>::extension_unit(
+    PlanResult& result, std::int64_t left, Status* stop) noexcept {
+  const int tree = ext_.tree;
+  const DofVector& q_from = q_[slot(tree, ext_.from)];
+  const DofVector& target = ext_.connecting ? q_[slot(1 - tree, new_a_)] : target_;
+  if (!ext_.end_checked) {
+    const DofVector delta = target - q_from;
+    const double d = delta.norm();
+    if (d == 0.0) return Outcome::Reached;  // already there (ext_.from is the node)
+    if (node_count() >= limit_) {
+      *stop = node_limit_status(limit_, MaxNodes);
+      return Outcome::Trapped;
+    }
+    const double step = req_.params.rrt_step;
+    ext_.reaches = d <= step;
+    // Reaching copies the target exactly, so meeting trees share the configuration bit for bit.
+    ext_.x = ext_.reaches ? target : DofVector(q_from + (step / d) * delta);
+    Rejection why = Rejection::None;
+    Contact contact;
+    DimensionReport& rep = report(result);
+    ++rep.samples;
+    if (!checker_.valid(ext_.x, &why, &contact)) {
+      rep.rejected[static_cast<std::size_t>(why)] += 1;
+      rejections_.note(why, contact);
+      bool hand = why == Rejection::JointRange || why == Rejection::HandSelf;
+      if (contact.a >= 0) hand = hand || hand_shape_[at(contact.a)];
+      if (why == Rejection::ArmSelf && contact.b >= 0) hand = hand || hand_shape_[at(contact.b)];
+      note_failure(result, hand ? FailureCause::Hand : FailureCause::Arm);
+      return Outcome::Trapped;
+    }
+    Local local(CheckerValidity{&checker_}, req_.params.edge_resolution);
+    local.begin_segment(ext_.segment, q_from, ext_.x, false);  // x was just checked
+    ext_.end_checked = true;
+    return Outcome::Pending;
+  }
+  Local local(CheckerValidity{&checker_}, req_.params.edge_resolution);
+  const SegmentState st = local.advance_segment(ext_.segment, left);
+  if (st == SegmentState::Pending) return Outcome::Pending;
+  if (st == SegmentState::Blocked) {
+    note_failure(result, FailureCause::Segment);
+    return Outcome::Trapped;
+  }
+  const int i = size_[at(tree)]++;
+  q_[slot(tree, i)] = ext_.x;
+  parent_[slot(tree, i)] = ext_.from;
+  stage_[slot(tree, i)] = static_cast<std::int8_t>(j_);
+  ext_.from = i;  // the node that ends there
+  report(result).nodes_added += 1;
+  report(result).edges_added += 1;
+  return ext_.reaches ? Outcome::Reached : Outcome::Advanced;
+}
+
+template <int MaxNodes>
+Status PmdConnectPlanner<MaxNodes>::begin(const PlanRequest& request, PlanResult& result) noexcept {
+  result.reset();
+  phase_ = Phase::Idle;
+  req_ = request;
+  const PlannerParams& p = req_.params;
+  if (check_full_space_params(p, MaxNodes) != Status::Ok || !(p.rrt_step > 0.0) || !std::isfinite(p.rrt_step) ||
+      p.connect_stall <= 0 || p.max_dimension < 0) {
+    return result.status = Status::InvalidArgument;
+  }
+  limit_ = full_space_node_limit(p, MaxNodes);
+  if (limit_ < 2) return result.status = Status::InvalidArgument;
+  size_ = {0, 0};
+  for (auto& f : failures_) f.fill(0);
+  Status st = begin_full_space_run(checker_, rejections_, rng_, request, result, x_start_, x_goal_);
+  if (st != Status::Ok) return result.status = st;
+  const PlanningSpace& space = checker_.space();
+  const int a = space.arm_dims();
+  const int h = space.hand_dims();
+  HandMotionOptions hm_options;
+  hm_options.ordering = p.ordering;
+  st = prepare_hand_motion(space.robot().pmd, x_start_.segment(a, h), x_goal_.segment(a, h), hm_options, hand_motion_);
+  if (st != Status::Ok) return result.status = st;
+  result.box_grown = hand_motion_.box_grown;
+  top_ = p.max_dimension > 0 && p.max_dimension < h ? p.max_dimension : h;
+  j_ = 1;
+  stage_hand_failures_ = 0;
+  result.dims_tried = 1;
+  result.per_dim[0].j = 1;
+  q_[slot(0, 0)] = x_start_;
+  parent_[slot(0, 0)] = -1;
+  stage_[slot(0, 0)] = 0;
+  q_[slot(1, 0)] = x_goal_;
+  parent_[slot(1, 0)] = -1;
+  stage_[slot(1, 0)] = 0;
+  size_ = {1, 1};
+  iteration_ = 0;
+  max_iterations_ = static_cast<std::int64_t>(p.max_trials) * limit_;
+  a_ = 0;
+  meet_ = {-1, -1};
+  // The straight segment first: start and goal are known valid.
+  Local local(CheckerValidity{&checker_}, p.edge_resolution);
+  local.begin_segment(direct_, x_start_, x_goal_, false);
+  phase_ = Phase::Direct;
+  return result.status = Status::InProgress;
+}
+
+template <int MaxNodes>
+Status PmdConnectPlanner<MaxNodes>::step(PlanResult& result, std::int64_t check_budget) noexcept {
+  if (phase_ == Phase::Idle || phase_ == Phase::Done) return result.status;
+  std::int64_t spent = 0;
+  while (phase_ != Phase::Done) {
+    if (phase_ != Phase::Smooth && cancelled()) return finish(result, Status::Cancelled);
+    if (phase_ != Phase::Smooth && over_total_budget()) return finish(result, Status::BudgetExhausted);
+    if (check_budget > 0 && spent >= check_budget) return result.status = Status::InProgress;
+    const std::int64_t left = check_budget > 0 ? check_budget - spent : 0;
+    const std::int64_t checks_before = checker_.checks();
+    Status st = Status::Ok;
+    switch (phase_) {
+      case Phase::Direct: st = direct_unit(result, left); break;
+      case Phase::Sample: st = sample_unit(result); break;
+      case Phase::Extend: st = extend_unit(result, left); break;
+      case Phase::Smooth: st = smooth_unit(result, left); break;
+      case Phase::Idle:
+      case Phase::Done: break;
+    }
+    if (st != Status::Ok) return finish(result, st);
+    const std::int64_t checks = checker_.checks() - checks_before;
+    spent += checks > 0 ? checks : 1;
+  }
+  return finish(result, Status::Ok);
+}
+
+template <int MaxNodes>
+Status PmdConnectPlanner<MaxNodes>::direct_unit(PlanResult& result, std::int64_t left) noexcept {
+  Local local(CheckerValidity{&checker_}, req_.params.edge_resolution);
+  const SegmentState st = local.advance_segment(direct_, left);
+  if (st == SegmentState::Pending) return Status::Ok;
+  if (st == SegmentState::Blocked) {
+    phase_ = Phase::Sample;
+    return Status::Ok;
+  }
+  // The straight motion is free: it lies in SC^1 (start and goal do).
+  result.path.clear();
+  result.path.push_back(x_start_);
+  result.path.push_back(x_goal_);
+  result.solved = true;
+  result.dimension = 1;
+  report(result).start_goal_connected = true;
+  report(result).components = 1;
+  return found(result);
+}
+
+template <int MaxNodes>
+Status PmdConnectPlanner<MaxNodes>::sample_unit(PlanResult& /*result*/) noexcept {
+  if (iteration_ >= max_iterations_) return Status::NoPath;
+  ++iteration_;
+  sample(target_);
+  begin_extension(a_, nearest(a_, target_), false);
+  return Status::Ok;
+}
+
+template <int MaxNodes>
+Status PmdConnectPlanner<MaxNodes>::extend_unit(PlanResult& result, std::int64_t left) noexcept {
+  Status stop = Status::Ok;
+  const Outcome out = extension_unit(result, left, &stop);
+  if (stop != Status::Ok) return stop;
+  if (out == Outcome::Pending) return Status::Ok;
+  if (!ext_.connecting) {
+    if (out == Outcome::Trapped) {
+      a_ = 1 - a_;
+      phase_ = Phase::Sample;
+      return Status::Ok;
+    }
+    // CONNECT: the other tree extends toward the new node until it gets there or is trapped.
+    new_a_ = ext_.from;
+    const int b = 1 - a_;
+    begin_extension(b, nearest(b, q_[slot(a_, new_a_)]), true);
+    return Status::Ok;
+  }
+  if (out == Outcome::Advanced) {
+    begin_extension(ext_.tree, ext_.from, true);
+    return Status::Ok;
+  }
+  if (out == Outcome::Trapped) {
+    a_ = 1 - a_;
+    phase_ = Phase::Sample;
+    return Status::Ok;
+  }
+  // Reached: the trees meet.
+  meet_[at(a_)] = new_a_;
+  meet_[at(1 - a_)] = ext_.from;
+  std::size_t from_start = 0;
+  std::size_t to_goal = 0;
+  for (int i = meet_[0]; i >= 0; i = parent_[slot(0, i)]) ++from_start;
+  for (int i = parent_[slot(1, meet_[1])]; i >= 0; i = parent_[slot(1, i)]) ++to_goal;
+  if (!result.path.resize(from_start + to_goal)) return Status::CapacityExhausted;  // longer than kPathCapacity
+  std::size_t w = from_start;
+  for (int i = meet_[0]; i >= 0; i = parent_[slot(0, i)]) result.path[--w] = q_[slot(0, i)];
+  w = from_start;
+  for (int i = parent_[slot(1, meet_[1])]; i >= 0; i = parent_[slot(1, i)]) result.path[w++] = q_[slot(1, i)];
+  result.solved = true;
+  result.dimension = j_;
+  report(result).start_goal_connected = true;
+  report(result).components = 1;
+  return found(result);
+}
+
+template <int MaxNodes>
+Status PmdConnectPlanner<MaxNodes>::found(PlanResult& result) noexcept {
+  const PlannerParams& p = req_.params;
+  smooth_local_ = Local(CheckerValidity{&checker_}, p.edge_resolution);
+  ShortcutOptions options;
+  options.max_attempts = p.smoothing && result.path.size() > 2 ? p.smoothing_attempts : 0;
+  smoothing_.begin(result.path, smooth_local_, rng_, options);
+  phase_ = Phase::Smooth;
+  return Status::Ok;
+}
+
+template <int MaxNodes>
+Status PmdConnectPlanner<MaxNodes>::smooth_unit(PlanResult& result, std::int64_t left) noexcept {
+  if (smoothing_.advance(left) == Status::InProgress) return Status::Ok;
+  result.smoothed = smoothing_.result().status == Status::Ok && smoothing_.result().shortcuts > 0;
+  measure_path(checker_, result);
+  phase_ = Phase::Done;
+  return Status::Ok;
+}
+
+template <int MaxNodes>
+Status PmdConnectPlanner<MaxNodes>::finish(PlanResult& result, Status st) noexcept {
+  phase_ = Phase::Done;
+  result.nodes = node_count();
+  result.edges = node_count() - 2;  // one per non-root node
+  DimensionReport& rep = report(result);
+  if (rep.components == 0) rep.components = result.solved ? 1 : 2;
+  summarize_rejections(rejections_, rep);
+  if (st == Status::Ok && result.solved) {
+    result.status = Status::Ok;
+  } else {
+    result.solved = false;
+    result.status = st == Status::Ok ? Status::NoPath : st;
+  }
+  result.collision_checks = checker_.checks();
+  return result.status;
+}
+
+// Instantiated once in the core library (planner/src/baselines.cpp).
+extern template class PmdConnectPlanner<kRoadmapNodes>;
+
+}  // namespace handplan

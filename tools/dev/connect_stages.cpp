@@ -1,0 +1,59 @@
+// Developer tool: pmd-connect's stages per run (docs/PLANNER.md, "Raising j").
+//   connect_stages SCENARIO... [--runs N] [--stall B] [--max-dimension J]
+// prints one CSV line per (scenario, seed): status, the stage that connected,
+// checks, nodes, and per stage j = 1..H the trapped extensions by cause
+// (hand, arm, segment), so the rule that raises j can be judged on what
+// stopped the trees at each stage.
+#include <CLI/CLI.hpp>
+
+#include <iostream>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "handplan/planner/pmd_connect.hpp"
+#include "scenario_io.hpp"
+
+using namespace handplan;
+
+int main(int argc, char** argv) {
+  CLI::App app{"pmd-connect's trapped extensions per stage and cause"};
+  std::vector<std::string> files;
+  int runs = 10;
+  int stall = -1;
+  int max_dimension = -1;
+  app.add_option("scenarios", files, "Scenario files")->required();
+  app.add_option("--runs", runs, "Seeds 1..N");
+  app.add_option("--stall", stall, "planner.connect_stall (default: the scenario's)");
+  app.add_option("--max-dimension", max_dimension, "planner.max_dimension (default: the scenario's)");
+  CLI11_PARSE(app, argc, argv);
+  auto planner = std::make_unique<PmdConnectPlanner<>>();
+  auto result = std::make_unique<PlanResult>();
+  std::cout << "scenario,seed,status,dimension,checks,nodes";
+  for (int j = 1; j <= kMaxPmdDims; ++j) std::cout << ",hand" << j << ",arm" << j << ",segment" << j;
+  std::cout << "\n";
+  for (const std::string& file : files) {
+    const io::ScenarioFile s = io::load_scenario(file);
+    if (planner->init(s.robot.get(), s.scene.get()) != Status::Ok) return 2;
+    for (int seed = 1; seed <= runs; ++seed) {
+      PlanRequest req;
+      req.start = s.start.q;
+      req.goal = s.goal.q;
+      req.params = s.params;
+      req.params.seed = static_cast<std::uint64_t>(seed);
+      if (stall > 0) req.params.connect_stall = stall;
+      if (max_dimension >= 0) req.params.max_dimension = max_dimension;
+      planner->plan(req, *result);
+      std::cout << s.name << "," << seed << "," << status_name(result->status) << "," << result->dimension << ","
+                << result->collision_checks << "," << result->nodes;
+      for (int j = 1; j <= kMaxPmdDims; ++j) {
+        const bool used = j <= s.robot->pmd.dims;
+        for (FailureCause c : {FailureCause::Hand, FailureCause::Arm, FailureCause::Segment}) {
+          std::cout << "," << (used ? planner->failures(j, c) : 0);
+        }
+      }
+      std::cout << "\n";
+    }
+  }
+  return 0;
+}
