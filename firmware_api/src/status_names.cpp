@@ -6,7 +6,7 @@ extern "C" const char* handplan_status_name(int status) {
   switch (status) {
     case HANDPLAN_OK: return "ok";
     case HANDPLAN_NO_PATH: return "no_path";
-    case HANDPLAN_ARM_PATH_BLOCKED: return "arm_path_blocked";
+    case HANDPLAN_ARM_TUBE_BLOCKED: return "arm_tube_blocked";
     case HANDPLAN_BUDGET_EXHAUSTED: return "budget_exhausted";
     case HANDPLAN_CANCELLED: return "cancelled";
     case HANDPLAN_IN_PROGRESS: return "in_progress";

@@ -9,6 +9,6 @@ namespace handplan {
 
 template class PrmPlanner<kRoadmapNodes, kRoadmapEdges>;
 template class RrtConnectPlanner<kRoadmapNodes>;
-template class PmdConnectPlanner<kRoadmapNodes>;
+template class PmdConnectPlanner<kConnectNodes>;
 
 }  // namespace handplan

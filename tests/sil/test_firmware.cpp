@@ -517,7 +517,7 @@ TEST_CASE("firmware: a path whose start is not where the robot is is refused") {
 
 TEST_CASE("firmware: status and state names are distinct and cover every code") {
   std::set<std::string> names;
-  const int codes[] = {HANDPLAN_OK, HANDPLAN_NO_PATH, HANDPLAN_ARM_PATH_BLOCKED, HANDPLAN_BUDGET_EXHAUSTED,
+  const int codes[] = {HANDPLAN_OK, HANDPLAN_NO_PATH, HANDPLAN_ARM_TUBE_BLOCKED, HANDPLAN_BUDGET_EXHAUSTED,
                        HANDPLAN_CANCELLED, HANDPLAN_IN_PROGRESS, HANDPLAN_STOPPED, HANDPLAN_ERR_INVALID_ARGUMENT,
                        HANDPLAN_ERR_OUT_OF_RANGE, HANDPLAN_ERR_NOT_IN_PMD_MAP, HANDPLAN_ERR_START_IN_COLLISION,
                        HANDPLAN_ERR_GOAL_IN_COLLISION, HANDPLAN_ERR_CAPACITY_EXHAUSTED, HANDPLAN_ERR_NUMERICAL_FAILURE,

@@ -2,7 +2,7 @@
 //   connect_stages SCENARIO... [--runs N] [--stall B] [--max-dimension J]
 // prints one CSV line per (scenario, seed): status, the stage that connected,
 // checks, nodes, and per stage j = 1..H the trapped extensions by cause
-// (hand, arm, segment), so the rule that raises j can be judged on what
+// (hand, arm, segment) and the nodes it added, so the rule that raises j can be judged on what
 // stopped the trees at each stage.
 #include <CLI/CLI.hpp>
 
@@ -29,12 +29,19 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
   auto planner = std::make_unique<PmdConnectPlanner<>>();
   auto result = std::make_unique<PlanResult>();
-  std::cout << "scenario,seed,status,dimension,checks,nodes";
-  for (int j = 1; j <= kMaxPmdDims; ++j) std::cout << ",hand" << j << ",arm" << j << ",segment" << j;
+  std::cout << "scenario,steps,seed,status,dimension,checks,nodes";
+  for (int j = 1; j <= kMaxPmdDims; ++j) std::cout << ",iter" << j << ",stall" << j << ",nodes" << j << ",hand" << j << ",arm" << j << ",segment" << j;
   std::cout << "\n";
   for (const std::string& file : files) {
     const io::ScenarioFile s = io::load_scenario(file);
     if (planner->init(s.robot.get(), s.scene.get()) != Status::Ok) return 2;
+    // The straight start-goal distance in extension steps.
+    DofVector xs, xg;
+    if (planner->checker().space().from_joints(s.start.q, xs) != Status::Ok ||
+        planner->checker().space().from_joints(s.goal.q, xg) != Status::Ok) {
+      return 2;
+    }
+    const double steps = (xg - xs).norm() / s.params.rrt_step;
     for (int seed = 1; seed <= runs; ++seed) {
       PlanRequest req;
       req.start = s.start.q;
@@ -44,10 +51,15 @@ int main(int argc, char** argv) {
       if (stall > 0) req.params.connect_stall = stall;
       if (max_dimension >= 0) req.params.max_dimension = max_dimension;
       planner->plan(req, *result);
-      std::cout << s.name << "," << seed << "," << status_name(result->status) << "," << result->dimension << ","
+      std::cout << s.name << "," << steps << "," << seed << "," << status_name(result->status) << "," << result->dimension << ","
                 << result->collision_checks << "," << result->nodes;
       for (int j = 1; j <= kMaxPmdDims; ++j) {
         const bool used = j <= s.robot->pmd.dims;
+        int nodes = 0;
+        for (int t = 0; t < 2; ++t) {
+          for (int i = 0; i < planner->tree_size(t); ++i) nodes += planner->tree_stage(t, i) == j ? 1 : 0;
+        }
+        std::cout << "," << planner->stage_iterations(j) << "," << planner->longest_stall(j) << "," << nodes;
         for (FailureCause c : {FailureCause::Hand, FailureCause::Arm, FailureCause::Segment}) {
           std::cout << "," << (used ? planner->failures(j, c) : 0);
         }

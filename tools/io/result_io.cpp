@@ -69,7 +69,7 @@ nlohmann::json result_json(const ScenarioFile& s, const CollisionWorld& world, c
     std::vector<int> layers(r.nodes_per_layer.begin(), r.nodes_per_layer.begin() + r.k_max);
     out["diagnostics"]["nodes_per_layer"] = layers;
   }
-  if (r.status == Status::ArmPathBlocked) {
+  if (r.status == Status::ArmTubeBlocked) {
     out["diagnostics"]["blocked_layer"] = r.blocked_layer;
     out["diagnostics"]["blocked_by"] = contact_json(world, r.blocked_contact);
   }

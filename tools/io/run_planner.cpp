@@ -103,9 +103,10 @@ std::string explain_status(const ScenarioFile& s, const PlanRun& run) {
     Contact c;
     world->config_free(st == Status::StartInCollision ? s.start.q : s.goal.q, &c);
     msg += ": " + contact_text(*world, c);
-  } else if (st == Status::ArmPathBlocked && run.world != nullptr) {
-    msg += ": at arm layer " + std::to_string(run.result.blocked_layer) + ", " +
-           contact_text(*run.world, run.result.blocked_contact);
+  } else if (st == Status::ArmTubeBlocked && run.world != nullptr) {
+    msg += ": at arm layer " + std::to_string(run.result.blocked_layer) + " every arm configuration within rho of the"
+           " start-goal line collides (" + contact_text(*run.world, run.result.blocked_contact) +
+           ") whatever the hand does: the arm must leave the line (--planner pmd-connect)";
   }
   return msg;
 }

@@ -32,22 +32,6 @@ double round_places(double v, int decimals) {
   return std::round(v * k) / k;
 }
 
-// Uniform random rotation (Shoemake's subgroup algorithm).
-Mat3 random_rotation(Rng& rng) {
-  const double u1 = rng.uniform(), u2 = rng.uniform(), u3 = rng.uniform();
-  const double a = std::sqrt(1.0 - u1), b = std::sqrt(u1);
-  const Eigen::Quaterniond q(b * std::cos(2 * M_PI * u3), a * std::sin(2 * M_PI * u2), a * std::cos(2 * M_PI * u2),
-                             b * std::sin(2 * M_PI * u3));
-  return q.normalized().toRotationMatrix();
-}
-
-Vec3 in_ball(Rng& rng, double radius) {
-  for (;;) {
-    const Vec3 v(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1));
-    if (v.squaredNorm() <= 1.0) return radius * v;
-  }
-}
-
 struct Hand {
   const io::ScenarioFile* s;
   FramePoses poses;
@@ -90,6 +74,21 @@ void place(ObstacleSpec& o, const Vec3& centre, const Mat3& R, double to_rad) {
 }
 
 }  // namespace
+
+Mat3 random_rotation(Rng& rng) {
+  const double u1 = rng.uniform(), u2 = rng.uniform(), u3 = rng.uniform();
+  const double a = std::sqrt(1.0 - u1), b = std::sqrt(u1);
+  const Eigen::Quaterniond q(b * std::cos(2 * M_PI * u3), a * std::sin(2 * M_PI * u2), a * std::cos(2 * M_PI * u2),
+                             b * std::sin(2 * M_PI * u3));
+  return q.normalized().toRotationMatrix();
+}
+
+Vec3 in_ball(Rng& rng, double radius) {
+  for (;;) {
+    const Vec3 v(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1));
+    if (v.squaredNorm() <= 1.0) return radius * v;
+  }
+}
 
 ObstacleSpec cylinder_obstacle(const std::string& name, const Vec3& centre, const Mat3& R, double radius, double length,
                                double to_rad) {

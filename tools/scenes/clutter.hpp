@@ -19,6 +19,7 @@
 
 #include "handplan/geometry/collision_world.hpp"
 #include "handplan/geometry/types.hpp"
+#include "handplan/planner/rng.hpp"
 
 namespace handplan::scenes {
 
@@ -56,6 +57,11 @@ struct ObstacleSpec {
 ObstacleSpec cylinder_obstacle(const std::string& name, const Vec3& centre, const Mat3& R, double radius, double length,
                                double to_rad);
 ObstacleSpec box_obstacle(const std::string& name, const Vec3& centre, const Mat3& R, const Vec3& size, double to_rad);
+
+// A uniform random rotation (Shoemake's subgroup algorithm), a point uniform
+// in the ball of `radius` around the origin; both drawn from `rng`.
+Mat3 random_rotation(Rng& rng);
+Vec3 in_ball(Rng& rng, double radius);
 
 // The grasp target of a scenario: the mean of the palm centre and the four
 // fingertips at the goal configuration (world frame, m).

@@ -165,7 +165,7 @@ void write_plan_members(JsonWriter& w, const embedded::ScenarioInfo& s, const Pl
     for (int k = 0; k < r.k_max; ++k) w.value(r.nodes_per_layer[static_cast<std::size_t>(k)]);
     w.end_array();
   }
-  if (r.status == Status::ArmPathBlocked) {
+  if (r.status == Status::ArmTubeBlocked) {
     w.key("blocked_layer");
     w.value(r.blocked_layer);
     w.key("blocked_by");

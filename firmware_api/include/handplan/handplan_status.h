@@ -16,7 +16,8 @@ typedef enum handplan_status {
   HANDPLAN_OK = 0,                    /* done; plan_step: solved; tick: at rest */
   /* ---- outcomes that are not errors ------------------------------------------- */
   HANDPLAN_NO_PATH = 1,               /* the planner ran to its end without a path */
-  HANDPLAN_ARM_PATH_BLOCKED = 2,      /* the arm's straight line is blocked (FIND PATH gives up) */
+  HANDPLAN_ARM_TUBE_BLOCKED = 2,      /* FIND PATH: proven that no path exists with the arm within rho of
+                                         the start-goal line (it must detour: plan with PMD-Connect) */
   HANDPLAN_BUDGET_EXHAUSTED = 3,      /* the request's max_checks ran out */
   HANDPLAN_CANCELLED = 4,             /* handplan_plan_cancel() */
   HANDPLAN_IN_PROGRESS = 5,           /* plan_step: more to do; tick: moving */

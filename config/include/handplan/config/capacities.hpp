@@ -34,6 +34,10 @@ inline constexpr int kMaxObstacles = 64;
 // over j = 1..11 per arm layer) and for the full-space baselines. Smaller
 // targets instantiate the templates with smaller capacities.
 inline constexpr int kRoadmapNodes = 4096;    // roadmap nodes (run-time cap: planner.max_nodes)
+// pmd-connect's two trees together (planner/pmd_connect.hpp; run-time cap:
+// planner.max_nodes): 181 B per node, 1.48 MB, less than FIND PATH's roadmap.
+// Why twice the full-space baselines' nodes: docs/PLANNER.md, "pmd-connect".
+inline constexpr int kConnectNodes = 8192;
 inline constexpr int kRoadmapEdges = 32768;   // roadmap edges (8 per node on average)
 inline constexpr int kPathCapacity = 512;     // waypoints (or node ids) of one path
 inline constexpr int kNearestCapacity = 32;   // neighbours one k-nearest query returns

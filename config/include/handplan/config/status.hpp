@@ -8,7 +8,7 @@ enum class Status : int {
   Ok = 0,                     // done (a planner: solved)
   // ---- outcomes that are not errors ------------------------------------------
   NoPath = 1,                 // the planner ran to its end without a path
-  ArmPathBlocked = 2,         // the arm's line is blocked beyond rho for every hand sample
+  ArmTubeBlocked = 2,         // FIND PATH: proven that the arm must leave its tube around the start-goal line
   BudgetExhausted = 3,        // the check / iteration budget ran out
   Cancelled = 4,              // the caller cancelled
   InProgress = 5,             // an incremental call has more to do
@@ -28,7 +28,7 @@ constexpr const char* status_name(Status s) noexcept {
   switch (s) {
     case Status::Ok: return "ok";
     case Status::NoPath: return "no_path";
-    case Status::ArmPathBlocked: return "arm_path_blocked";
+    case Status::ArmTubeBlocked: return "arm_tube_blocked";
     case Status::BudgetExhausted: return "budget_exhausted";
     case Status::Cancelled: return "cancelled";
     case Status::InProgress: return "in_progress";

@@ -52,9 +52,10 @@ struct PlannerParams {
   double prm_radius = 0.0;      // PRM: longest edge tried (normalized units); 0 = no limit, k nearest only
   int prm_batch = 50;           // PRM: nodes added between two searches
   double rrt_step = 0.1;        // RRT-Connect and pmd-connect: extension step (normalized units)
-  // pmd-connect (pmd_connect.hpp): stage j ends after connect_stall * j
-  // hand-caused failed extensions (docs/PLANNER.md, "pmd-connect").
-  int connect_stall = 20;
+  // pmd-connect (pmd_connect.hpp): stage j ends after connect_stall * j * L /
+  // rrt_step iterations stalled by the hand since the trees last came closer
+  // (docs/PLANNER.md, "pmd-connect: raising j").
+  int connect_stall = 10;
 };
 
 }  // namespace handplan

@@ -46,7 +46,7 @@ struct PlanResult {
   int dims_tried = 0;
   std::array<DimensionReport, kMaxPmdDims> per_dim{};
   std::array<std::int32_t, kMaxLayers> nodes_per_layer{};
-  Contact blocked_contact;        // ArmPathBlocked: what blocks the arm
+  Contact blocked_contact;        // ArmTubeBlocked: a rigid shape certainly inside an obstacle at the layer's centre
   int blocked_layer = -1;
 
   // Back to the freshly constructed state, in place: `result = PlanResult{}`

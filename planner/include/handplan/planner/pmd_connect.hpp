@@ -16,13 +16,16 @@
 // trees of one stage are trees of the next and every shortcut of a path found
 // at stage j keeps its hand in SC^j.
 //
-// Raising j (`planner.connect_stall`): every trapped extension whose new
-// configuration collides is classified by the robot shape that hit: a shape
-// moved by a hand DOF (a finger, the thumb), a hand self-collision or a hand
-// DOF out of range is hand-caused; the arm's links and the palm (moved by arm
-// DOFs only) are arm-caused. Stage j ends after connect_stall * j hand-caused
-// failures: a larger subspace can only help where the hand is in the way,
-// while arm-caused failures are met by the arm's free sampling at any j.
+// Raising j (`planner.connect_stall` = B): the trees' gap (how far a
+// CONNECT ends short of its target, the smallest so far) is RRT-Connect's own
+// measure of progress. An iteration in which an extension was trapped by a
+// hand-caused collision (a shape moved by a hand DOF, a hand self-collision, a
+// hand DOF out of range) is a stalled one unless the gap shrinks by
+// kConnectGapShrink; an arm-caused collision (the arm's links and the palm,
+// which only arm DOFs move) does not count, since the arm already samples its
+// whole range and a larger hand subspace cannot help it. Stage j ends after
+// B * j * L / rrt_step stalled iterations since the gap last shrank (L the
+// straight start-goal distance: the query's length in extension steps).
 // Trying the straight start -> goal segment first costs a few checks when
 // it is blocked (bisection order) and is the whole plan when it is free.
 //
@@ -34,8 +37,8 @@
 // baselines (full_space.hpp): node limit, max_trials * node-limit iterations
 // (NoPath), max_checks (BudgetExhausted), cancel (Cancelled); a found path is
 // always smoothed and returned. Allocation-free and exception-free after
-// construction; ~0.8 MB at the default capacity: make it static or allocate
-// it once.
+// construction; ~1.5 MB at the default capacity (kConnectNodes, about FIND
+// PATH's roadmap): make it static or allocate it once.
 #pragma once
 
 #include <array>
@@ -63,11 +66,18 @@ namespace handplan {
 // about 14-48% of s, so 64 draws all failing has probability below 1e-20.
 inline constexpr int kConnectHandDraws = 64;
 
-// What a trapped extension's failed check was caused by (docs/PLANNER.md).
+// What a trapped extension's failed check was caused by (docs/PLANNER.md):
+// the new configuration's check, by the shape that hit; or its segment.
 enum class FailureCause : std::uint8_t { Hand, Arm, Segment };
 inline constexpr int kFailureCauses = 3;
+// The trees' gap counts as shrunk when it falls below (1 - this) times its best.
+inline constexpr double kConnectGapShrink = 0.05;
+// A shortcut of the found path is checked only if it saves at least this
+// fraction of the path's length (docs/PLANNER.md, "pmd-connect": its paths
+// are nearly straight, and smaller shortcuts cost more checks than they save).
+inline constexpr double kConnectShortcutGain = 0.03;
 
-template <int MaxNodes = kRoadmapNodes>
+template <int MaxNodes = kConnectNodes>
 class PmdConnectPlanner {
   static_assert(MaxNodes >= 2, "two trees need room for their roots");
 
@@ -106,6 +116,10 @@ class PmdConnectPlanner {
   }
   // Stage j's top: the last stage (H, or max_dimension when smaller).
   int top_stage() const noexcept { return top_; }
+  // Stage j's iterations, and the most stalled iterations in a row it had
+  // (stalled: see the top of this file) before its gap shrank or it ended.
+  std::int64_t stage_iterations(int j) const noexcept { return stage_iterations_[static_cast<std::size_t>(j - 1)]; }
+  std::int64_t longest_stall(int j) const noexcept { return longest_stall_[static_cast<std::size_t>(j - 1)]; }
 
  private:
   enum class Phase : std::uint8_t { Idle, Direct, Sample, Extend, Smooth, Done };
@@ -139,7 +153,8 @@ class PmdConnectPlanner {
   void sample(DofVector& x) noexcept;
   void begin_extension(int tree, int from, bool connecting) noexcept;
   Outcome extension_unit(PlanResult& result, std::int64_t left, Status* stop) noexcept;
-  void note_failure(PlanResult& result, FailureCause cause) noexcept;
+  void note_failure(FailureCause cause) noexcept;
+  void end_iteration(PlanResult& result) noexcept;
   Status direct_unit(PlanResult& result, std::int64_t left) noexcept;
   Status sample_unit(PlanResult& result) noexcept;
   Status extend_unit(PlanResult& result, std::int64_t left) noexcept;
@@ -157,6 +172,11 @@ class PmdConnectPlanner {
   std::array<std::int8_t, MaxNodes> stage_{};
   std::array<int, 2> size_{};
   std::array<std::array<std::int64_t, kFailureCauses>, kMaxPmdDims> failures_{};
+  std::array<std::int64_t, kMaxPmdDims> longest_stall_{}, stage_iterations_{};
+  double best_gap_ = 0.0;            // the closest a CONNECT has ended to its target
+  std::int64_t stalled_ = 0;         // stalled iterations since best_gap_ last shrank
+  bool hand_trapped_ = false;        // this iteration: an extension trapped by the hand
+  double steps_ = 1.0;               // the query's length in extension steps, L / rrt_step
 
   // ---- the query in progress ----
   PlanRequest req_;
@@ -164,7 +184,6 @@ class PmdConnectPlanner {
   int limit_ = 0;                    // node limit
   int j_ = 1;                        // current stage
   int top_ = 1;                      // last stage
-  std::int64_t stage_hand_failures_ = 0;
   std::int64_t iteration_ = 0, max_iterations_ = 0;
   int a_ = 0;                        // the tree that extends toward the sample this iteration
   int new_a_ = -1;                   // its new node, the CONNECT's target
@@ -214,15 +233,16 @@ void PmdConnectPlanner<MaxNodes>::sample(DofVector& x) noexcept {
   const int h = space.hand_dims();
   x.resize(a + h);
   for (int i = 0; i < a; ++i) x[i] = rng_.uniform();
-  if (j_ >= h) {
+  const int j = j_;
+  if (j >= h) {
     for (int i = 0; i < h; ++i) x[a + i] = rng_.uniform();
     return;
   }
-  PmdVector s(j_), e, glove;
+  PmdVector s(j), e, glove;
   HandVector hand;
   for (int draw = 0; draw < kConnectHandDraws; ++draw) {
-    for (int i = 0; i < j_; ++i) s[i] = rng_.uniform();
-    hand_motion_point(hand_motion_, j_, s, e);
+    for (int i = 0; i < j; ++i) s[i] = rng_.uniform();
+    hand_motion_point(hand_motion_, j, s, e);
     hand_motion_glove_of(hand_motion_, e, glove);
     hand_from_glove(hand_motion_.frame, glove, hand);
     bool inside = true;
@@ -242,15 +262,27 @@ void PmdConnectPlanner<MaxNodes>::begin_extension(int tree, int from, bool conne
 }
 
 template <int MaxNodes>
-void PmdConnectPlanner<MaxNodes>::note_failure(PlanResult& result, FailureCause cause) noexcept {
+void PmdConnectPlanner<MaxNodes>::note_failure(FailureCause cause) noexcept {
   failures_[static_cast<std::size_t>(j_ - 1)][static_cast<std::size_t>(cause)] += 1;
-  if (cause != FailureCause::Hand || j_ >= top_) return;
-  const PlannerParams& p = req_.params;
-  if (++stage_hand_failures_ < static_cast<std::int64_t>(p.connect_stall) * j_) return;
-  // The stage's budget of hand-caused failures is spent: the next, larger subspace.
-  report(result).components = 2;
+  hand_trapped_ = hand_trapped_ || cause == FailureCause::Hand;
+}
+
+// The iteration's accounting, and the rule that raises j (the top of this file).
+template <int MaxNodes>
+void PmdConnectPlanner<MaxNodes>::end_iteration(PlanResult& result) noexcept {
+  if (hand_trapped_) ++stalled_;
+  hand_trapped_ = false;
+  std::int64_t& longest = longest_stall_[static_cast<std::size_t>(j_ - 1)];
+  longest = stalled_ > longest ? stalled_ : longest;
+  const double budget = static_cast<double>(req_.params.connect_stall) * j_ * steps_;
+  if (j_ >= top_ || static_cast<double>(stalled_) < budget) return;
+  // The next, larger subspace; the trees carry over (SC^j ⊂ SC^(j+1)).
+  DimensionReport& done = report(result);
+  done.components = 2;
+  summarize_rejections(rejections_, done);
+  rejections_.clear();
   ++j_;
-  stage_hand_failures_ = 0;
+  stalled_ = 0;
   result.dims_tried = j_;
   report(result).j = j_;
 }
@@ -285,7 +317,7 @@ typename PmdConnectPlanner<MaxNodes>::Outcome PmdConnectPlanner<MaxNodes>::exten
       bool hand = why == Rejection::JointRange || why == Rejection::HandSelf;
       if (contact.a >= 0) hand = hand || hand_shape_[at(contact.a)];
       if (why == Rejection::ArmSelf && contact.b >= 0) hand = hand || hand_shape_[at(contact.b)];
-      note_failure(result, hand ? FailureCause::Hand : FailureCause::Arm);
+      note_failure(hand ? FailureCause::Hand : FailureCause::Arm);
       return Outcome::Trapped;
     }
     Local local(CheckerValidity{&checker_}, req_.params.edge_resolution);
@@ -297,7 +329,7 @@ typename PmdConnectPlanner<MaxNodes>::Outcome PmdConnectPlanner<MaxNodes>::exten
   const SegmentState st = local.advance_segment(ext_.segment, left);
   if (st == SegmentState::Pending) return Outcome::Pending;
   if (st == SegmentState::Blocked) {
-    note_failure(result, FailureCause::Segment);
+    note_failure(FailureCause::Segment);
     return Outcome::Trapped;
   }
   const int i = size_[at(tree)]++;
@@ -324,6 +356,8 @@ Status PmdConnectPlanner<MaxNodes>::begin(const PlanRequest& request, PlanResult
   if (limit_ < 2) return result.status = Status::InvalidArgument;
   size_ = {0, 0};
   for (auto& f : failures_) f.fill(0);
+  longest_stall_.fill(0);
+  stage_iterations_.fill(0);
   Status st = begin_full_space_run(checker_, rejections_, rng_, request, result, x_start_, x_goal_);
   if (st != Status::Ok) return result.status = st;
   const PlanningSpace& space = checker_.space();
@@ -336,7 +370,6 @@ Status PmdConnectPlanner<MaxNodes>::begin(const PlanRequest& request, PlanResult
   result.box_grown = hand_motion_.box_grown;
   top_ = p.max_dimension > 0 && p.max_dimension < h ? p.max_dimension : h;
   j_ = 1;
-  stage_hand_failures_ = 0;
   result.dims_tried = 1;
   result.per_dim[0].j = 1;
   q_[slot(0, 0)] = x_start_;
@@ -347,6 +380,10 @@ Status PmdConnectPlanner<MaxNodes>::begin(const PlanRequest& request, PlanResult
   stage_[slot(1, 0)] = 0;
   size_ = {1, 1};
   iteration_ = 0;
+  best_gap_ = (x_goal_ - x_start_).norm();
+  steps_ = std::fmax(1.0, best_gap_ / p.rrt_step);
+  stalled_ = 0;
+  hand_trapped_ = false;
   max_iterations_ = static_cast<std::int64_t>(p.max_trials) * limit_;
   a_ = 0;
   meet_ = {-1, -1};
@@ -407,6 +444,7 @@ template <int MaxNodes>
 Status PmdConnectPlanner<MaxNodes>::sample_unit(PlanResult& /*result*/) noexcept {
   if (iteration_ >= max_iterations_) return Status::NoPath;
   ++iteration_;
+  ++stage_iterations_[static_cast<std::size_t>(j_ - 1)];
   sample(target_);
   begin_extension(a_, nearest(a_, target_), false);
   return Status::Ok;
@@ -420,6 +458,7 @@ Status PmdConnectPlanner<MaxNodes>::extend_unit(PlanResult& result, std::int64_t
   if (out == Outcome::Pending) return Status::Ok;
   if (!ext_.connecting) {
     if (out == Outcome::Trapped) {
+      end_iteration(result);
       a_ = 1 - a_;
       phase_ = Phase::Sample;
       return Status::Ok;
@@ -435,6 +474,13 @@ Status PmdConnectPlanner<MaxNodes>::extend_unit(PlanResult& result, std::int64_t
     return Status::Ok;
   }
   if (out == Outcome::Trapped) {
+    const double gap = (q_[slot(ext_.tree, ext_.from)] - q_[slot(a_, new_a_)]).norm();
+    if (gap < best_gap_ * (1.0 - kConnectGapShrink)) {
+      best_gap_ = gap;
+      stalled_ = 0;
+      hand_trapped_ = false;
+    }
+    end_iteration(result);
     a_ = 1 - a_;
     phase_ = Phase::Sample;
     return Status::Ok;
@@ -464,6 +510,7 @@ Status PmdConnectPlanner<MaxNodes>::found(PlanResult& result) noexcept {
   smooth_local_ = Local(CheckerValidity{&checker_}, p.edge_resolution);
   ShortcutOptions options;
   options.max_attempts = p.smoothing && result.path.size() > 2 ? p.smoothing_attempts : 0;
+  options.min_improvement = kConnectShortcutGain * path_length(result.path);
   smoothing_.begin(result.path, smooth_local_, rng_, options);
   phase_ = Phase::Smooth;
   return Status::Ok;
@@ -497,6 +544,6 @@ Status PmdConnectPlanner<MaxNodes>::finish(PlanResult& result, Status st) noexce
 }
 
 // Instantiated once in the core library (planner/src/baselines.cpp).
-extern template class PmdConnectPlanner<kRoadmapNodes>;
+extern template class PmdConnectPlanner<kConnectNodes>;
 
 }  // namespace handplan

@@ -10,6 +10,7 @@
 #include <cmath>
 
 #include "handplan/config/capacities.hpp"
+#include "handplan/geometry/arm_box_proof.hpp"
 #include "handplan/planner/hand_motion.hpp"
 #include "handplan/planner/local_planner.hpp"
 #include "handplan/planner/nearest.hpp"
@@ -24,6 +25,26 @@
 #include "handplan/planner/smoothing.hpp"
 
 namespace handplan {
+
+// Interval evaluations the arm-tube proof may spend per layer (arm_box_proof.hpp).
+inline constexpr int kTubeProofBoxes = 256;
+
+// The arm-tube proof of one layer: does every arm configuration of the box
+// [centre - rho, centre + rho] ∩ [0,1]^n (normalized; the box holds FIND
+// PATH's ball of radius rho) collide through the robot's rigid shapes, for
+// any hand? Widened by a hair: the ball's draws and the normalized -> rad map
+// round.
+inline ArmBoxProof prove_tube_layer(const RobotModel& robot, const Scene& scene, const DofVector& centre, double rho,
+                                    int max_boxes = kTubeProofBoxes) noexcept {
+  constexpr double kSlack = 1e-9;
+  std::array<double, kMaxArmJoints> lo{}, hi{};
+  for (int i = 0; i < robot.arm_dofs; ++i) {
+    const DofModel& d = robot.dofs[static_cast<std::size_t>(i)];
+    lo[static_cast<std::size_t>(i)] = denormalize(d, std::fmax(0.0, centre[i] - rho - kSlack)) - kSlack;
+    hi[static_cast<std::size_t>(i)] = denormalize(d, std::fmin(1.0, centre[i] + rho + kSlack)) + kSlack;
+  }
+  return prove_arm_box_collides(robot, scene, lo.data(), hi.data(), max_boxes);
+}
 
 template <int MaxNodes = kRoadmapNodes, int MaxEdges = kRoadmapEdges>
 class PmdPlanner {
@@ -59,7 +80,7 @@ class PmdPlanner {
   bool in_progress() const noexcept { return phase_ != Phase::Idle && phase_ != Phase::Done; }
 
  private:
-  enum class Phase : std::uint8_t { Idle, BuildSet, Layers, Connect, Search, Smooth, Done };
+  enum class Phase : std::uint8_t { Idle, TubeProof, BuildSet, Layers, Connect, Search, Smooth, Done };
   enum class SearchStage : std::uint8_t { Start, AStar, Edges };
 
   struct SetEntry {
@@ -95,6 +116,7 @@ class PmdPlanner {
   Status finish(PlanResult& result, Status st) noexcept;
   void start_dimension(PlanResult& result) noexcept;
   // One unit of each phase.
+  Status tube_proof_unit(PlanResult& result) noexcept;
   Status build_set_unit(PlanResult& result) noexcept;
   Status layer_unit(PlanResult& result) noexcept;
   Status connect_unit(PlanResult& result) noexcept;
@@ -126,8 +148,7 @@ class PmdPlanner {
   int layer_k_ = 0, layer_s_ = 0, layer_trial_ = -1;    // Layers: trial -1 = the S sample itself
   int layer_nodes_ = 0;
   int layer_failed_run_ = 0;  // resampling trials failed in a row at this layer
-  bool layer_arm_blocked_ = true;
-  Contact layer_arm_contact_;
+  int proof_k_ = 1;           // TubeProof: the next inner layer to prove blocked
   NodeId first_new_ = 0, connect_next_ = 0;            // Connect
   SearchStage search_stage_ = SearchStage::Start;      // Search
   std::size_t search_edge_ = 1;                        // EdgeByEdge: the path's edge being checked
@@ -233,6 +254,9 @@ Status PmdPlanner<MaxNodes, MaxEdges>::begin(const PlanRequest& request, PlanRes
   }
   j_ = 1;
   start_dimension(result);
+  // Before any sample: is the arm's tube blocked at some inner layer?
+  proof_k_ = 1;
+  phase_ = Phase::TubeProof;
   return result.status = Status::InProgress;
 }
 
@@ -268,6 +292,7 @@ Status PmdPlanner<MaxNodes, MaxEdges>::step(PlanResult& result, std::int64_t che
     const std::int64_t checks_before = checker_.checks();
     Status st = Status::Ok;
     switch (phase_) {
+      case Phase::TubeProof: st = tube_proof_unit(result); break;
       case Phase::BuildSet: st = build_set_unit(result); break;
       case Phase::Layers: st = layer_unit(result); break;
       case Phase::Connect: st = connect_unit(result); break;
@@ -281,6 +306,29 @@ Status PmdPlanner<MaxNodes, MaxEdges>::step(PlanResult& result, std::int64_t che
     spent += checks > 0 ? checks : 1;
   }
   return finish(result, Status::Ok);  // solved, or every dimension tried
+}
+
+// Not the paper's: a proof that the query cannot succeed. Every roadmap edge
+// joins layers k-1, k, k+1, so every path has a node in every layer, and a
+// node of layer k has its arm within ρ of θ_k (on the line, or a trial's draw
+// from that ball, inside [0,1]^n). If every arm configuration of the box
+// [θ_k - ρ, θ_k + ρ] ∩ [0,1]^n (which holds the ball) collides through the
+// robot's rigid shapes, for any hand, no node can exist there at any j: the
+// arm must leave the line (docs/PLANNER.md, "The arm-tube proof"). One inner
+// layer per unit; no check, no random draw, so plans are unchanged.
+template <int MaxNodes, int MaxEdges>
+Status PmdPlanner<MaxNodes, MaxEdges>::tube_proof_unit(PlanResult& result) noexcept {
+  if (proof_k_ >= k_max_ - 1) {
+    phase_ = Phase::BuildSet;
+    return Status::Ok;
+  }
+  const int k = proof_k_++;
+  const ArmBoxProof proof = prove_tube_layer(checker_.space().robot(), checker_.world().scene(),
+                                             layers_[static_cast<std::size_t>(k)], req_.params.rho);
+  if (!proof.proven) return Status::Ok;
+  result.blocked_layer = k;
+  result.blocked_contact = Contact{ContactKind::Scene, proof.shape, proof.obstacle};
+  return Status::ArmTubeBlocked;
 }
 
 // FIND PATH 2a: S, N = n_per_dim * j hand configurations of SC^j, half collision-free
@@ -299,7 +347,6 @@ Status PmdPlanner<MaxNodes, MaxEdges>::build_set_unit(PlanResult& result) noexce
       layer_trial_ = -1;
       layer_nodes_ = 0;
       layer_failed_run_ = 0;
-      layer_arm_blocked_ = true;
       // The first dimension also connects start and goal themselves: left to
       // the new nodes' choices alone, either could stay isolated.
       first_new_ = j_ == 1 ? 0 : map_.node_count();
@@ -337,19 +384,10 @@ Status PmdPlanner<MaxNodes, MaxEdges>::layer_unit(PlanResult& result) noexcept {
   auto next_sample = [&]() {
     layer_trial_ = -1;
     if (++layer_s_ < set_size_) return;
-    // The layer is done. Fail fast when the arm itself hit the scene in every trial.
-    const bool inner = layer_k_ != 0 && layer_k_ != k_max_ - 1;
-    if (layer_nodes_ == 0 && layer_arm_blocked_ && set_size_ > 0 && inner) {
-      result.blocked_contact = layer_arm_contact_;
-      result.blocked_layer = layer_k_;
-      phase_ = Phase::Done;
-      return;
-    }
     ++layer_k_;
     layer_s_ = 0;
     layer_nodes_ = 0;
     layer_failed_run_ = 0;
-    layer_arm_blocked_ = true;
   };
   if (set_size_ == 0) {
     layer_k_ = k_max_;
@@ -368,7 +406,6 @@ Status PmdPlanner<MaxNodes, MaxEdges>::layer_unit(PlanResult& result) noexcept {
         robot.shapes[static_cast<std::size_t>(c.b)].hand) {
       entry.hand_self = 0;  // cache: this hand collides with itself whatever the arm does
     }
-    if (ok) layer_arm_blocked_ = false;
   } else {
     // A trial: ok resets the layer's run of failures, a failure extends it.
     DofVector arm_near;
@@ -377,14 +414,6 @@ Status PmdPlanner<MaxNodes, MaxEdges>::layer_unit(PlanResult& result) noexcept {
     draw_hand(j_, glove);
     compose(arm_near, glove, x);
     ok = check(x, rep, -1, &c);
-    if (!ok) {
-      const bool arm_shape = c.kind == ContactKind::Scene &&
-                             !checker_.space().robot().shapes[static_cast<std::size_t>(c.a)].hand;
-      layer_arm_blocked_ = layer_arm_blocked_ && arm_shape;
-      if (arm_shape) layer_arm_contact_ = c;
-    } else {
-      layer_arm_blocked_ = false;
-    }
     layer_failed_run_ = ok ? 0 : layer_failed_run_ + 1;
   }
   if (ok) {
@@ -400,7 +429,6 @@ Status PmdPlanner<MaxNodes, MaxEdges>::layer_unit(PlanResult& result) noexcept {
     // (docs/PLANNER.md; a budget of 0 = the paper's T each).
     next_sample();
   }
-  if (phase_ == Phase::Done) return Status::ArmPathBlocked;
   return Status::Ok;
 }
 
