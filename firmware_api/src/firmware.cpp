@@ -1,4 +1,4 @@
-// The firmware API's one static context: the robot, the scene, FIND PATH, the
+// The firmware API's one static context: the robot, the scene, the planner, the
 // solved path in joint values, its trajectory, and the tick's supervisor
 // (faults, heartbeats, following error, controlled stop). docs/FIRMWARE.md
 // describes the state machine and the order of work in a tick.
@@ -14,6 +14,7 @@
 #include "handplan/hal/faults.hpp"
 #include "handplan/hal/robot_hal.hpp"
 #include "handplan/hal/watchdog.hpp"
+#include "handplan/planner/pmd_connect.hpp"
 #include "handplan/planner/pmd_planner.hpp"
 #include "handplan/planner/trajectory.hpp"
 
@@ -27,6 +28,11 @@
 #ifndef HANDPLAN_FW_PATH_WAYPOINTS
 #define HANDPLAN_FW_PATH_WAYPOINTS 512
 #endif
+// PMD-Connect's tree nodes: twice FIND PATH's roadmap nodes fit in its memory
+// (181 B per tree node against 201 B per roadmap node plus 8 edges of 32 B).
+#ifndef HANDPLAN_FW_CONNECT_NODES
+#define HANDPLAN_FW_CONNECT_NODES (2 * HANDPLAN_FW_ROADMAP_NODES)
+#endif
 
 namespace handplan::firmware {
 namespace {
@@ -34,9 +40,61 @@ namespace {
 constexpr int kNodes = HANDPLAN_FW_ROADMAP_NODES;
 constexpr int kEdges = HANDPLAN_FW_ROADMAP_EDGES;
 constexpr int kWaypoints = HANDPLAN_FW_PATH_WAYPOINTS;
+constexpr int kConnectNodesFw = HANDPLAN_FW_CONNECT_NODES;
 static_assert(kWaypoints >= 2 && kWaypoints <= kPathCapacity, "a path holds at most kPathCapacity waypoints");
 
-using Planner = PmdPlanner<kNodes, kEdges>;
+// The configuration's planner, constructed in place at init in one slot the
+// size of the larger of the two (only one is ever used by a context).
+class Planner {
+ public:
+  using Pmd = PmdPlanner<kNodes, kEdges>;
+  using Connect = PmdConnectPlanner<kConnectNodesFw>;
+
+  Planner() = default;
+  Planner(const Planner&) = delete;
+  Planner& operator=(const Planner&) = delete;
+  ~Planner() { destroy(); }
+
+  Status init(int which, const RobotModel* robot, const Scene* scene) noexcept {
+    destroy();
+    if (which == HANDPLAN_PLANNER_PMD) {
+      which_ = which;
+      return (new (storage_) Pmd())->init(robot, scene);
+    }
+    if (which == HANDPLAN_PLANNER_PMD_CONNECT) {
+      which_ = which;
+      return (new (storage_) Connect())->init(robot, scene);
+    }
+    return Status::InvalidArgument;
+  }
+  Status set_scene(const Scene* scene) noexcept { return pmd() ? pmd()->set_scene(scene) : connect()->set_scene(scene); }
+  ConfigChecker& checker() noexcept { return pmd() ? pmd()->checker() : connect()->checker(); }
+  bool in_progress() const noexcept { return pmd() ? pmd()->in_progress() : connect()->in_progress(); }
+  Status begin(const PlanRequest& r, PlanResult& out) noexcept {
+    return pmd() ? pmd()->begin(r, out) : connect()->begin(r, out);
+  }
+  Status step(PlanResult& out, std::int64_t budget) noexcept {
+    return pmd() ? pmd()->step(out, budget) : connect()->step(out, budget);
+  }
+
+ private:
+  static constexpr std::size_t kSize = sizeof(Pmd) > sizeof(Connect) ? sizeof(Pmd) : sizeof(Connect);
+  static constexpr std::size_t kAlign = alignof(Pmd) > alignof(Connect) ? alignof(Pmd) : alignof(Connect);
+  Pmd* pmd() noexcept { return which_ == HANDPLAN_PLANNER_PMD ? std::launder(reinterpret_cast<Pmd*>(storage_)) : nullptr; }
+  const Pmd* pmd() const noexcept {
+    return which_ == HANDPLAN_PLANNER_PMD ? std::launder(reinterpret_cast<const Pmd*>(storage_)) : nullptr;
+  }
+  Connect* connect() noexcept { return std::launder(reinterpret_cast<Connect*>(storage_)); }
+  const Connect* connect() const noexcept { return std::launder(reinterpret_cast<const Connect*>(storage_)); }
+  void destroy() noexcept {
+    if (which_ == HANDPLAN_PLANNER_PMD) pmd()->~Pmd();
+    if (which_ == HANDPLAN_PLANNER_PMD_CONNECT) connect()->~Connect();
+    which_ = -1;
+  }
+
+  alignas(kAlign) unsigned char storage_[kSize];
+  int which_ = -1;  // no planner until init
+};
 
 // What the tick does with the robot.
 enum class Motion : std::uint8_t { Hold, Follow, Stop };
@@ -337,6 +395,7 @@ Status validate_config(const handplan_config& cfg) noexcept {
     return Status::InvalidArgument;
   }
   if (cfg.max_velocity == nullptr || cfg.max_acceleration == nullptr) return Status::InvalidArgument;
+  if (cfg.planner != HANDPLAN_PLANNER_PMD && cfg.planner != HANDPLAN_PLANNER_PMD_CONNECT) return Status::InvalidArgument;
   for (int i = 0; i < cfg.limit_count; ++i) {
     if (!finite_positive(cfg.max_velocity[i]) || !finite_positive(cfg.max_acceleration[i])) {
       return Status::InvalidArgument;
@@ -440,6 +499,7 @@ void handplan_default_config(handplan_config* config) {
   config->heartbeat_timeout_cycles = 20;
   config->start_tolerance = 0.01;
   config->rest_velocity = 0.03;
+  config->planner = HANDPLAN_PLANNER_PMD_CONNECT;
 }
 
 handplan_status handplan_build_capacities(handplan_capacities* out) {
@@ -487,7 +547,7 @@ handplan_status handplan_init(const handplan_config* config) {
     return s;
   };
   if (validate_limits(c->limits) != Status::Ok) return fail(HANDPLAN_ERR_INVALID_ARGUMENT);
-  const Status planner_status = c->planner.init(&c->robot, &c->scene);
+  const Status planner_status = c->planner.init(config->planner, &c->robot, &c->scene);
   if (planner_status != Status::Ok) return fail(to_c(planner_status));
 
   hal::DeviceInfo arm_info, hand_info;

@@ -44,6 +44,15 @@ extern "C" const char* handplan_status_name(int status) {
   return "unknown_status";
 }
 
+extern "C" const char* handplan_planner_name(int planner) {
+  switch (planner) {
+    case HANDPLAN_PLANNER_PMD_CONNECT: return "pmd-connect";
+    case HANDPLAN_PLANNER_PMD: return "pmd";
+    default: break;
+  }
+  return "unknown_planner";
+}
+
 extern "C" const char* handplan_state_name(int state) {
   switch (state) {
     case HANDPLAN_STATE_UNINITIALIZED: return "uninitialized";

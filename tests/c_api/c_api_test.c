@@ -29,6 +29,9 @@ int main(void) {
   handplan_default_config(&config);
   check(config.abi_version == HANDPLAN_ABI_VERSION, "default config abi");
   check(config.period > 0.0 && config.robot == NULL && config.hal == NULL, "default config values");
+  check(config.planner == HANDPLAN_PLANNER_PMD_CONNECT, "default planner");
+  check(strcmp(handplan_planner_name(HANDPLAN_PLANNER_PMD), "pmd") == 0, "planner name");
+  check(strcmp(handplan_status_name(HANDPLAN_ARM_TUBE_BLOCKED), "arm_tube_blocked") == 0, "tube status name");
   check(handplan_init(&config) == HANDPLAN_ERR_INVALID_ARGUMENT, "init without robot");
   check(handplan_init(NULL) == HANDPLAN_ERR_INVALID_ARGUMENT, "init(NULL)");
 

@@ -397,11 +397,17 @@ TEST_CASE("firmware: bad use of the API returns a status and never crashes") {
   c = good;
   c.capacities.max_roadmap_nodes = build.max_roadmap_nodes + 1;
   CHECK(handplan_init(&c) == HANDPLAN_ERR_CAPACITY_EXHAUSTED);
+  c = good;
+  c.planner = 7;  // no such planner
+  CHECK(handplan_init(&c) == HANDPLAN_ERR_INVALID_ARGUMENT);
   CHECK(handplan_tick() == HANDPLAN_ERR_NOT_INITIALIZED);  // none of those initialized it
 
+  // FIND PATH below: its j facts tell the scene that is planned in.
+  handplan_config pmd = good;
+  pmd.planner = HANDPLAN_PLANNER_PMD;
   FirmwareSession session;
-  REQUIRE(handplan_init(&good) == HANDPLAN_OK);
-  CHECK(handplan_init(&good) == HANDPLAN_ERR_BUSY);
+  REQUIRE(handplan_init(&pmd) == HANDPLAN_OK);
+  CHECK(handplan_init(&pmd) == HANDPLAN_ERR_BUSY);
   CHECK(handplan_tick() == HANDPLAN_OK);
   rig.step();
 
@@ -492,6 +498,41 @@ TEST_CASE("firmware: bad use of the API returns a status and never crashes") {
   CHECK(handplan_plan_cancel() == HANDPLAN_OK);
   CHECK(handplan_plan_step(5) == HANDPLAN_CANCELLED);
   CHECK(handplan_execute() == HANDPLAN_ERR_NO_PLAN);
+}
+
+TEST_CASE("firmware: the configuration's planner; FIND PATH reports a detour scene's blocked tube, PMD-Connect solves it") {
+  handplan_config defaults;
+  handplan_default_config(&defaults);
+  CHECK(defaults.planner == HANDPLAN_PLANNER_PMD_CONNECT);
+  CHECK(std::string(handplan_planner_name(HANDPLAN_PLANNER_PMD_CONNECT)) == "pmd-connect");
+  CHECK(std::string(handplan_planner_name(HANDPLAN_PLANNER_PMD)) == "pmd");
+  CHECK(std::string(handplan_planner_name(9)) == "unknown_planner");
+  RigOptions opt;
+  opt.scenario = scenario_path("detour/detour-01");
+  SilRig rig(opt);
+  handplan_shutdown();
+  for (int planner : {HANDPLAN_PLANNER_PMD, HANDPLAN_PLANNER_PMD_CONNECT}) {
+    CAPTURE(planner);
+    FirmwareSession session;
+    handplan_config c = rig.config();
+    c.planner = planner;
+    start_firmware(rig, &c);
+    const handplan_status st = plan_in_loop(rig, 1);
+    handplan_plan_info plan;
+    REQUIRE(handplan_get_plan_info(&plan) == HANDPLAN_OK);
+    if (planner == HANDPLAN_PLANNER_PMD) {
+      CHECK(st == HANDPLAN_ARM_TUBE_BLOCKED);
+      CHECK(plan.solved == 0);
+      CHECK(plan.k_max > 0);
+      CHECK(plan.collision_checks == 2);  // proven before any sample
+    } else {
+      CHECK(st == HANDPLAN_OK);
+      CHECK(plan.solved == 1);
+      CHECK(plan.k_max == 0);
+      CHECK(plan.dimension >= 1);
+    }
+    handplan_shutdown();
+  }
 }
 
 TEST_CASE("firmware: a path whose start is not where the robot is is refused") {

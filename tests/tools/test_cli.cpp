@@ -166,8 +166,9 @@ TEST_CASE("handplan plan: bad queries exit 2 naming the status, a small roadmap 
     CHECK(r.err.find("start_in_collision") != std::string::npos);
   }
   SUBCASE("max_nodes") {
+    // FIND PATH's roadmap at a cap below what the query needs.
     j["planner"]["max_nodes"] = 20;
-    const Run r = run("plan " + write_temp("small.json", j) + " --json");
+    const Run r = run("plan " + write_temp("small.json", j) + " --planner pmd --json");
     CHECK(r.exit_code == 3);
     CHECK(nlohmann::json::parse(r.out)["status"] == "capacity_exhausted");
   }
@@ -200,4 +201,46 @@ TEST_CASE("handplan bench --json: one row per scenario and planner with the cont
     }
     CHECK(row["scenario"] == "iros09-scenario1");
   }
+}
+
+TEST_CASE("handplan plan: FIND PATH proves a detour scene's tube blocked (exit 1), pmd-connect solves it") {
+  const std::string scene = test::source_dir() + "/config/scenarios/detour/detour-01.json";
+  const Run pmd = run("plan " + scene + " --planner pmd --json");
+  CHECK(pmd.exit_code == 1);
+  const auto j = nlohmann::json::parse(pmd.out);
+  CHECK(j["status"] == "arm_tube_blocked");
+  CHECK(j["solved"] == false);
+  CHECK(j["diagnostics"]["blocked_layer"].get<int>() > 0);
+  CHECK(j["diagnostics"]["blocked_by"]["kind"] == "scene");
+  CHECK(j["diagnostics"]["blocked_by"]["b"] == "detour_blocker");
+  CHECK(j["diagnostics"]["arm_must_leave_line"] == true);
+  const Run text = run("plan " + scene + " --planner pmd");
+  CHECK(text.exit_code == 1);
+  CHECK(text.out.find("arm_tube_blocked") != std::string::npos);
+
+  const std::string out = test::scratch_path("detour_result.json");
+  const Run connect = run("plan " + scene + " --planner pmd-connect --json --out " + out);
+  CHECK(connect.exit_code == 0);
+  const auto c = nlohmann::json::parse(connect.out);
+  CHECK(c["planner"] == "pmd-connect");
+  CHECK(c["dimension"].get<int>() >= 1);
+  CHECK(run("validate " + scene + " " + out).exit_code == 0);
+}
+
+TEST_CASE("handplan plan and bench: the default planner is pmd-connect; --planner takes every registered name") {
+  const Run r = run("plan " + scenario("iros09-scenario2") + " --json");
+  REQUIRE(r.exit_code == 0);
+  CHECK(nlohmann::json::parse(r.out)["planner"] == "pmd-connect");
+  const Run b = run("bench " + scenario("iros09-scenario2") + " --runs 1 --json");
+  REQUIRE(b.exit_code == 0);
+  const auto rows = nlohmann::json::parse(b.out);
+  REQUIRE(rows.size() == 1);
+  CHECK(rows[0]["planner"] == "pmd-connect");
+  CHECK(rows[0]["median_dimension"].is_number());
+  for (const char* p : {"pmd", "pmd-connect", "prm", "rrtc"}) {
+    CAPTURE(p);
+    CHECK(run("plan " + scenario("iros09-scenario1") + " --planner " + p + " --json").exit_code == 0);
+  }
+  const Run bad = run("plan " + scenario("iros09-scenario1") + " --planner nope");
+  CHECK(bad.exit_code != 0);
 }

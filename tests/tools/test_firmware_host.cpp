@@ -394,9 +394,11 @@ TEST_CASE("embedded scenario: plans exactly like the JSON one, and the firmware 
 
 TEST_CASE("firmware image's run on this machine: through the C API on the mock devices, the CLI's path and figures") {
   const handplan::io::ScenarioFile s = handplan::io::load_scenario(HANDPLAN_EMBEDDED_SCENARIO_FILE);
-  handplan::io::PlanRun& cli_run = handplan::io::run_planner(s, "pmd", s.params);
+  // The C API's default planner is the CLI's.
+  handplan::io::PlanRun& cli_run = handplan::io::run_planner(s, handplan::io::default_planner(), s.params);
   REQUIRE(cli_run.result.status == handplan::Status::Ok);
   handplan::io::ResultMeta meta;
+  meta.planner = handplan::io::default_planner();
   meta.seed = s.params.seed;
   const nlohmann::json cli = handplan::io::result_json(s, *cli_run.world, cli_run.result, meta);
 

@@ -1,6 +1,6 @@
 // Naturalness (tools/io/naturalness.hpp): the distance of hand postures from
 // the affine plane b + span(PMD 1, PMD 2) of sah_arm3's glove model, and the
-// naturalness keys of `handplan bench --json`.
+// naturalness keys of `handplan bench --json`; the PMD radius beside it.
 #include <doctest/doctest.h>
 
 #include <cmath>
@@ -101,7 +101,7 @@ TEST_CASE("naturalness of a path: dense samples, arc-length mean, maximum at the
   }
 }
 
-TEST_CASE("handplan bench --json rows carry naturalness_mean and naturalness_max") {
+TEST_CASE("handplan bench --json rows carry naturalness_mean, naturalness_max and pmd_radius_mean") {
   const test::CommandResult r = test::run_command(std::string(HANDPLAN_CLI) + " bench " + test::source_dir() +
                                                   "/config/scenarios/iros09-scenario1.json --planners pmd,rrtc --runs 2 --json");
   INFO(r.err);
@@ -112,10 +112,41 @@ TEST_CASE("handplan bench --json rows carry naturalness_mean and naturalness_max
     CAPTURE(row.dump());
     REQUIRE(row.contains("naturalness_mean"));
     REQUIRE(row.contains("naturalness_max"));
+    REQUIRE(row.contains("pmd_radius_mean"));
     if (row["success_rate"].get<double>() == 0.0) continue;  // null without a path
+    CHECK(row["pmd_radius_mean"].get<double>() > 0.0);
     const double mean = row["naturalness_mean"].get<double>(), max = row["naturalness_max"].get<double>();
     CHECK(mean >= 0.0);
     CHECK(mean <= max);
     CHECK(max <= std::sqrt(11.0));  // no glove posture is farther from b than the diagonal of [0,1]^11
   }
+}
+
+TEST_CASE("PMD radius: 0 at the mean, |c| / sqrt(H) at c half-sides along one PMD, convex along a segment") {
+  const auto robot = sah_arm3();
+  const PmdModel& pmd = robot->pmd;
+  const int h = pmd.dims;
+  CHECK(io::pmd_radius(pmd, pmd.mean.head(h)) == doctest::Approx(0.0).epsilon(1e-12));
+  std::mt19937_64 rng(test::sweep_seed(9));
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  const int cases = test::sweep_count(200);
+  for (int k = 0; k < cases; ++k) {
+    const int i = static_cast<int>(rng() % static_cast<unsigned>(h));
+    const double c = 2.0 * unit(rng);
+    const PmdVector g = pmd.mean.head(h) + c * pmd.half_side[i] * column(pmd, i);
+    CHECK(io::pmd_radius(pmd, g) == doctest::Approx(std::fabs(c) / std::sqrt(h)).epsilon(1e-9));
+    // Convex along a segment: never above the larger end.
+    PmdVector a(h), b(h);
+    for (int d = 0; d < h; ++d) {
+      a[d] = 0.5 + 0.5 * unit(rng);
+      b[d] = 0.5 + 0.5 * unit(rng);
+    }
+    const double t = 0.5 * (unit(rng) + 1.0);
+    const PmdVector m = a + t * (b - a);
+    CHECK(io::pmd_radius(pmd, m) <= std::max(io::pmd_radius(pmd, a), io::pmd_radius(pmd, b)) + 1e-12);
+  }
+  // The path measure: a constant posture's path has its radius as the mean.
+  const PmdVector g = pmd.mean.head(h) + 0.5 * pmd.half_side[2] * column(pmd, 2);
+  const std::vector<DofVector> path{config(*robot, g, 0.2), config(*robot, g, 0.8)};
+  CHECK(io::path_naturalness(*robot, path).radius_mean == doctest::Approx(io::pmd_radius(pmd, g)));
 }

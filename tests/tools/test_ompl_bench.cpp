@@ -36,7 +36,7 @@ bool starts_with(const std::string& s, const std::string& prefix) { return s.com
 
 }  // namespace
 
-TEST_CASE("handplan-ompl-bench --json: all 7 planners on scenario 1, bench's keys, exit 0, log and CSV") {
+TEST_CASE("handplan-ompl-bench --json: all 8 planners on scenario 1, bench's keys, exit 0, log and CSV") {
   const std::string scenario = test::source_dir() + "/config/scenarios/iros09-scenario1.json";
   const std::string log = test::scratch_path("ompl_bench_test.log");
   const std::string csv = test::scratch_path("ompl_bench_test.csv");
@@ -57,8 +57,8 @@ TEST_CASE("handplan-ompl-bench --json: all 7 planners on scenario 1, bench's key
   for (const auto& item : bench_rows[0].items()) bench_keys.insert(item.key());
   REQUIRE(bench_keys.count("naturalness_mean") == 1);
 
-  const std::vector<std::string> planners{"pmd",          "prm",             "rrtc",       "ompl-prm",
-                                          "ompl-lazyprm", "ompl-rrtconnect", "ompl-kpiece"};
+  const std::vector<std::string> planners{"pmd",      "pmd-connect",  "prm",             "rrtc",
+                                          "ompl-prm", "ompl-lazyprm", "ompl-rrtconnect", "ompl-kpiece"};
   REQUIRE(rows.size() == planners.size());
   for (std::size_t i = 0; i < planners.size(); ++i) {
     const auto& row = rows[i];
@@ -104,7 +104,7 @@ TEST_CASE("handplan-ompl-bench --json: all 7 planners on scenario 1, bench's key
   CHECK(lines[i++].find("seconds spent to collect the data") != std::string::npos);
   CHECK(lines[i++] == "1 enum type");
   CHECK(starts_with(lines[i++], "status|"));
-  REQUIRE(lines[i++] == "7 planners");
+  REQUIRE(lines[i++] == "8 planners");
   for (const auto& planner : planners) {
     REQUIRE(i < lines.size());
     CHECK(lines[i++] == planner);

@@ -2,7 +2,8 @@
 // goal valid and the direct motion colliding at the scenario's edge resolution,
 // with the planner's own checker; the clutter scenes regenerate from the
 // command their description records; the clutter generator's promises on a
-// seeded sweep; the retargeted TX90 scenes keep the palm poses.
+// seeded sweep; the retargeted TX90 scenes keep the palm poses; the detour
+// scenes (config/scenarios/detour/) and their certificate.
 #include <doctest/doctest.h>
 
 #include <dirent.h>
@@ -11,13 +12,18 @@
 #include <cerrno>
 #include <cstring>
 #include <fstream>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include "clutter.hpp"
+#include "detour.hpp"
 #include "handplan/geometry/kinematics.hpp"
+#include "handplan/planner/pmd_planner.hpp"
+#include "handplan/planner/rrt_connect.hpp"
+#include "validate_path.hpp"
 #include "scene_checks.hpp"
 #include "command.hpp"
 #include "test_support.hpp"
@@ -220,4 +226,139 @@ TEST_CASE("retargeted TX90 scenes: the palm poses and the obstacles are the base
     ++checked;
   }
   CHECK(checked >= 2);
+}
+
+namespace {
+
+std::vector<std::string> detour_files() {
+  const std::string dir = scenario_dir() + "/detour";
+  std::vector<std::string> out;
+  DIR* d = opendir(dir.c_str());
+  REQUIRE(d != nullptr);
+  while (const dirent* e = readdir(d)) {
+    const std::string n = e->d_name;
+    if (n.size() > 5 && n.compare(n.size() - 5, 5, ".json") == 0) out.push_back(dir + "/" + n);
+  }
+  closedir(d);
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+// The options a make_detour command line sets (read back from the description).
+scenes::DetourOptions detour_options(const std::vector<std::string>& args, std::string& base) {
+  scenes::DetourOptions o;
+  for (std::size_t i = 1; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    const std::string v = i + 1 < args.size() ? args[i + 1] : std::string();
+    if (a == "--seed") o.seed = std::stoull(v), ++i;
+    else if (a == "--name") o.name = v, ++i;
+    else if (a == "--bars") o.bars = std::stoi(v), ++i;
+    else if (a == "--jitter") o.arm_jitter = std::stod(v), ++i;
+    else if (a == "--blocker-min") o.blocker_min = std::stod(v), ++i;
+    else if (a == "--blocker-max") o.blocker_max = std::stod(v), ++i;
+    else if (a == "--spread-cover") o.spread_cover = std::stod(v), ++i;
+    else if (a == "--reference-runs") o.reference_runs = std::stoi(v), ++i;
+    else if (a == "--reference-checks") o.reference_checks = std::stoll(v), ++i;
+    else if (a == "--out" || a == "--max-draws") ++i;
+    else if (a == "--keep") {
+      ++i;
+      o.keep.clear();
+      std::stringstream ss(v);
+      for (std::string k; std::getline(ss, k, ',');) {
+        if (!k.empty() && v != "none") o.keep.push_back(k);
+      }
+    } else if (a[0] != '-') base = a;
+  }
+  return o;
+}
+
+}  // namespace
+
+TEST_CASE("detour scenes: valid ends, the direct motion collides, the tube proven blocked, RRT-Connect's path valid") {
+  // docs/SCENARIOS.md, "Detour scenes": FIND PATH's arm tube is proven
+  // blocked (its own proof, before any sample: the status comes after the
+  // two checks of start and goal), random configurations of that layer's box
+  // with random hands all collide (the proof's claim, sampled), and the
+  // full-space RRT-Connect (the reference) finds a path the dense validation
+  // accepts (seed 1, a check budget).
+  const auto files = detour_files();
+  CHECK(files.size() >= 20);
+  auto pmd = std::make_unique<PmdPlanner<>>();
+  auto reference = std::make_unique<RrtConnectPlanner<>>();
+  auto result = std::make_unique<PlanResult>();
+  int arm3 = 0;
+  for (const auto& f : files) {
+    INFO(f);
+    const io::ScenarioFile s = io::load_scenario(f);
+    arm3 += s.robot->name == Name("sah_arm3") ? 1 : 0;
+    scenes::SceneProbe probe(s);
+    CHECK(probe.start().valid);
+    CHECK(probe.goal().valid);
+    CHECK(probe.direct().collides);
+    PlanRequest req;
+    req.start = s.start.q;
+    req.goal = s.goal.q;
+    req.params = s.params;
+    REQUIRE(pmd->init(s.robot.get(), s.scene.get()) == Status::Ok);
+    REQUIRE(pmd->plan(req, *result) == Status::ArmTubeBlocked);
+    CHECK(result->collision_checks == 2);
+    const int layer = result->blocked_layer;
+    REQUIRE(layer > 0);
+    REQUIRE(layer < result->k_max - 1);
+    // The claim, sampled: the layer's arm box with hands from the glove cube.
+    ConfigChecker& checker = pmd->checker();
+    DofVector xs, xg;
+    REQUIRE(checker.space().from_joints(s.start.q, xs) == Status::Ok);
+    REQUIRE(checker.space().from_joints(s.goal.q, xg) == Status::Ok);
+    const int a = s.robot->arm_dofs, h = s.robot->pmd.dims;
+    const DofVector theta = xs.head(a) + (xg.head(a) - xs.head(a)) * (static_cast<double>(layer) / (result->k_max - 1));
+    Rng rng(static_cast<std::uint64_t>(layer));
+    int accepted = 0;
+    const int samples = std::max(20, test::sweep_count(100) * 2);
+    for (int n = 0; n < samples; ++n) {
+      DofVector x(a + h);
+      for (int i = 0; i < a; ++i) x[i] = std::fmin(1.0, std::fmax(0.0, theta[i] + rng.uniform(-s.params.rho, s.params.rho)));
+      for (int i = 0; i < h; ++i) x[a + i] = rng.uniform();
+      accepted += checker.valid(x) ? 1 : 0;
+    }
+    CHECK(accepted == 0);
+    // The reference planner.
+    REQUIRE(reference->init(s.robot.get(), s.scene.get()) == Status::Ok);
+    req.params.max_checks = 150000;
+    REQUIRE(reference->plan(req, *result) == Status::Ok);
+    std::vector<DofVector> path;
+    for (const DofVector& x : result->path) {
+      DofVector q;
+      checker.space().to_joints(x, q);
+      path.push_back(q);
+    }
+    path.front() = s.start.q;
+    path.back() = s.goal.q;
+    const io::PathCheck check = io::validate_path(*s.robot, *s.scene, path, io::default_validate_resolution(s.robot_info));
+    INFO(check.reason);
+    CHECK(check.valid);
+  }
+  CHECK(arm3 >= 16);
+}
+
+TEST_CASE("a detour scene regenerates from the make_detour command in its description") {
+  const std::string f = scenario_dir() + "/detour/detour-06.json";
+  const nlohmann::json j = load_json(f);
+  const std::string command = after(description(j), "Generated by: ");
+  REQUIRE(command.rfind("make_detour ", 0) == 0);
+  INFO(command);
+  std::string base;
+  const scenes::DetourOptions opt = detour_options(words(command), base);
+  REQUIRE_FALSE(base.empty());
+  const auto r = scenes::make_detour(test::source_dir() + "/" + base, opt);
+  const nlohmann::json again = nlohmann::json::parse(r.scenario.dump());
+#if defined(__x86_64__)
+  // Generated on x86-64: there it comes back exactly (elsewhere libm's last
+  // bits may turn one acceptance the other way, as for the clutter scenes).
+  CHECK(again["obstacles"] == j["obstacles"]);
+  CHECK(again["start"] == j["start"]);
+  CHECK(again["goal"] == j["goal"]);
+#endif
+  CHECK(again["name"] == j["name"]);
+  CHECK(r.blocked_layer > 0);
 }

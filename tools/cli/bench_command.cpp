@@ -1,4 +1,4 @@
-// handplan bench [SCENARIO...] [--planners a,b,...] [--modes lazy] [--runs N] [--json]
+// handplan bench [SCENARIO...] [--planners a,b,...] [--modes lazy] [--runs N] [--set KEY=VALUE]... [--json]
 // Runs seeds 1..N per scenario, planner and mode in this one process. A run
 // that fills a buffer (capacity_exhausted) counts as unsolved in its row
 // (`capacity_exhausted_runs`); the command then exits 3 after printing every row.
@@ -9,7 +9,9 @@
 #include <memory>
 
 #include "commands.hpp"
+#include "json_reader.hpp"
 #include "naturalness.hpp"
+#include "planner_params_io.hpp"
 #include "run_planner.hpp"
 
 namespace handplan::cli {
@@ -17,11 +19,26 @@ namespace {
 
 struct BenchOptions {
   std::vector<std::string> scenarios;
-  std::vector<std::string> planners = io::planner_name_list();
+  std::vector<std::string> planners{io::default_planner()};
   std::vector<std::string> modes{"lazy"};
   int runs = 20;
+  std::vector<std::string> set;  // KEY=VALUE: planner-block keys over every scenario's
   bool json = false;
 };
+
+// The --set overrides as a planner block ("KEY=VALUE", VALUE read as JSON,
+// or as a string when it is not JSON); empty when there are none.
+nlohmann::json overrides(const std::vector<std::string>& set) {
+  nlohmann::json block = nlohmann::json::object();
+  for (const std::string& item : set) {
+    const std::size_t eq = item.find('=');
+    if (eq == std::string::npos || eq == 0) throw io::LoadError("--set: expected KEY=VALUE, got '" + item + "'");
+    const std::string value = item.substr(eq + 1);
+    nlohmann::json v = nlohmann::json::parse(value, nullptr, false);
+    block[item.substr(0, eq)] = v.is_discarded() ? nlohmann::json(value) : v;
+  }
+  return block;
+}
 
 double quantile(std::vector<double> v, double q) {
   if (v.empty()) return std::nan("");
@@ -62,6 +79,14 @@ int run_bench(BenchOptions opt) {
     io::ScenarioFile s;
     try {
       s = io::load_scenario(file);
+    } catch (const io::LoadError& e) {
+      std::cerr << "handplan bench: " << e.what() << "\n";
+      return kExitBadInput;
+    }
+    try {
+      // The same keys, ranges and messages as a scenario's planner block.
+      io::JsonObject block(overrides(opt.set), "--set", "planner");
+      io::read_planner_block(block, s.params, nullptr);
     } catch (const io::LoadError& e) {
       std::cerr << "handplan bench: " << e.what() << "\n";
       return kExitBadInput;
@@ -116,6 +141,7 @@ int run_bench(BenchOptions opt) {
                               {"median_dimension", dims.empty() || !io::reports_dimension(planner) ? nlohmann::json(nullptr) : nlohmann::json(quantile(dims, 0.5))},
                               {"naturalness_mean", naturalness.paths == 0 ? nlohmann::json(nullptr) : nlohmann::json(naturalness.mean())},
                               {"naturalness_max", naturalness.paths == 0 ? nlohmann::json(nullptr) : nlohmann::json(naturalness.max)},
+                              {"pmd_radius_mean", naturalness.paths == 0 ? nlohmann::json(nullptr) : nlohmann::json(naturalness.radius_mean())},
                               {"capacity_exhausted_runs", capacity_runs}};
         any_capacity = any_capacity || capacity_runs > 0;
         rows.push_back(row);
@@ -142,9 +168,12 @@ void add_bench_command(CLI::App& app) {
   auto opt = std::make_shared<BenchOptions>();
   CLI::App* cmd = app.add_subcommand("bench", "Run seeds 1..N per scenario and planner; report medians and p95");
   cmd->add_option("scenarios", opt->scenarios, "Scenario files (default: both paper scenarios)");
-  cmd->add_option("--planners", opt->planners, "Planners to run: " + io::planner_names())->delimiter(',');
+  cmd->add_option("--planners", opt->planners,
+                  "Planners to run: " + io::planner_names() + " (default " + io::default_planner() + ")")
+      ->delimiter(',');
   cmd->add_option("--modes", opt->modes, "Edge modes: paper, lazy")->delimiter(',')->check(CLI::IsMember({"paper", "lazy"}));
   cmd->add_option("--runs", opt->runs, "Seeds 1..N")->check(CLI::PositiveNumber);
+  cmd->add_option("--set", opt->set, "KEY=VALUE: a planner-block key over every scenario's (repeatable)");
   cmd->add_flag("--json", opt->json, "Print one JSON array of rows on stdout");
   cmd->callback([opt] { set_exit_code(run_bench(*opt)); });
 }

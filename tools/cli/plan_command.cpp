@@ -37,6 +37,7 @@ void print_summary(const io::ScenarioFile& s, const io::PlanRun& run, const io::
     if (r.k_max > 0) std::cout << ", k_max = " << r.k_max << " arm configurations";
     std::cout << (r.box_grown ? ", PMD box grown to hold start/goal" : "") << "\n";
   }
+  if (r.status == Status::ArmTubeBlocked) std::cout << "  " << io::explain_status(s, run) << "\n";
   std::cout << "  roadmap: " << r.nodes << " nodes, " << r.edges << " edges; " << r.collision_checks
             << " collision checks; " << std::fixed << std::setprecision(3) << run.time_us / 1000.0 << " ms\n";
   if (r.solved) {

@@ -66,7 +66,11 @@ int main(int argc, char** argv) {
   bool no_noise = false;
   bool realtime = true;
   double goal_tolerance = 0.01;
+  std::string planner = handplan_planner_name(HANDPLAN_PLANNER_PMD_CONNECT);
   app.add_option("scenario", scenario, "scenario file (default: iros09-scenario2)");
+  app.add_option("--planner", planner, "the firmware's planner: pmd-connect (the default) or pmd (the paper's FIND PATH)")
+      ->check(CLI::IsMember(std::vector<std::string>{handplan_planner_name(HANDPLAN_PLANNER_PMD_CONNECT),
+                                                     handplan_planner_name(HANDPLAN_PLANNER_PMD)}));
   app.add_option("--seed", seed, "planner seed");
   app.add_option("--plan-budget", budget, "collision checks per plan step (one step per period)")
       ->check(CLI::PositiveNumber);
@@ -98,7 +102,8 @@ int main(int argc, char** argv) {
     got_lock = mlockall(MCL_CURRENT | MCL_FUTURE) == 0;
   }
 
-  const handplan_config config = rig->config();
+  handplan_config config = rig->config();
+  config.planner = planner == handplan_planner_name(HANDPLAN_PLANNER_PMD) ? HANDPLAN_PLANNER_PMD : HANDPLAN_PLANNER_PMD_CONNECT;
   handplan_status st = handplan_init(&config);
   if (st != HANDPLAN_OK) {
     std::fprintf(stderr, "handplan-controller: init: %s\n", handplan_status_name(st));
@@ -216,9 +221,9 @@ int main(int argc, char** argv) {
   const double fe_median = following.empty() ? 0.0 : following[following.size() / 2];
   const double fe_max = following.empty() ? 0.0 : following.back();
 
-  std::printf("handplan-controller: %s, seed %llu, period %.3f ms, plan budget %lld checks/step\n",
-              rig->scenario().name.c_str(), static_cast<unsigned long long>(seed), config.period * 1e3,
-              static_cast<long long>(budget));
+  std::printf("handplan-controller: %s, %s, seed %llu, period %.3f ms, plan budget %lld checks/step\n",
+              rig->scenario().name.c_str(), handplan_planner_name(config.planner), static_cast<unsigned long long>(seed),
+              config.period * 1e3, static_cast<long long>(budget));
   std::printf("  real-time: SCHED_FIFO %s, memory locked %s\n", got_fifo ? "yes" : "no (not permitted)",
               got_lock ? "yes" : "no");
   std::printf("  planning: %s at j = %d, %d nodes, %lld checks, %zu plan steps over %lld cycles\n",

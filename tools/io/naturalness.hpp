@@ -7,6 +7,17 @@
 // first two columns of the model's orthonormal basis, i.e. PMD 1 and PMD 2):
 //     d(g) = | (I - ê_1 ê_1ᵀ - ê_2 ê_2ᵀ) (g - b) |     (Euclidean, unscaled by λ)
 // 0 for a posture on the plane. Host side (allocates).
+//
+// Beside it, the PMD radius (docs/PLANNER.md, "Naturalness"): how typical a
+// posture is of the human data the PMD model summarizes, the RMS of its
+// λ-scaled PMD coordinates over all H directions,
+//     r(g) = sqrt( (1/H) Σ_i (ê_i·(g - b) / λ_i)² ),
+// 1 on average at the PMD box's half-sides. The plane distance leaves out the
+// minor directions (PMD 3..H) at their full weight whatever their spread; the
+// radius weighs a motion along each by how far humans move that way. Start
+// and goal postures off the PMD 1-2 plane fix most of the plane distance of
+// any path between them; the radius tells a path whose fingers move the way
+// the data's do from one whose fingers wander along directions it hardly has.
 #pragma once
 
 #include <cstddef>
@@ -22,6 +33,9 @@ namespace handplan::io {
 // A model with H <= 2 spans its whole space: 0.
 double pmd_plane_distance(const PmdModel& pmd, const PmdVector& glove);
 
+// The PMD radius r(g) of glove coordinates `glove` (pmd.dims entries).
+double pmd_radius(const PmdModel& pmd, const PmdVector& glove);
+
 // Sampling step along a path, in planning coordinates (Euclidean over the arm
 // joints and the glove coordinates): the planners' default edge resolution.
 inline constexpr double kNaturalnessStep = 0.01;
@@ -30,6 +44,7 @@ struct Naturalness {
   double mean = 0.0;  // mean of d over the path, by arc length in planning coordinates
   double max = 0.0;   // maximum of d over the path
   int samples = 0;    // postures evaluated
+  double radius_mean = 0.0;  // the same mean of the PMD radius r
 };
 
 // d along a path of waypoints in planning coordinates (arm joints normalized,
@@ -39,7 +54,7 @@ struct Naturalness {
 // by arc length (a path of one point, or of zero length: d at its first point).
 // max: over the samples — exact, since d is convex along a straight segment in
 // glove coordinates, so its maximum over a segment lies at a waypoint.
-// An empty path gives {0, 0, 0}.
+// radius_mean: the PMD radius, averaged the same way. An empty path gives all 0.
 Naturalness path_naturalness(const RobotModel& robot, const DofVector* waypoints, std::size_t count,
                              double step = kNaturalnessStep);
 inline Naturalness path_naturalness(const RobotModel& robot, const std::vector<DofVector>& path,
@@ -52,14 +67,17 @@ inline Naturalness path_naturalness(const RobotModel& robot, const std::vector<D
 // (naturalness_mean, naturalness_max).
 struct NaturalnessTally {
   double sum_of_means = 0.0;
+  double sum_of_radius_means = 0.0;
   double max = 0.0;
   int paths = 0;
   void add(const Naturalness& n) {
     sum_of_means += n.mean;
+    sum_of_radius_means += n.radius_mean;
     max = paths == 0 || n.max > max ? n.max : max;
     ++paths;
   }
   double mean() const { return paths > 0 ? sum_of_means / paths : 0.0; }
+  double radius_mean() const { return paths > 0 ? sum_of_radius_means / paths : 0.0; }  // pmd_radius_mean
 };
 
 }  // namespace handplan::io

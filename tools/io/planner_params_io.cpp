@@ -76,6 +76,8 @@ void read_planner_block(JsonObject& p, PlannerParams& pp, bool* seed_given) {
   pp.prm_batch = static_cast<int>(positive_int("prm_batch", pp.prm_batch));
   pp.rrt_step = positive("rrt_step", pp.rrt_step);
   pp.connect_stall = static_cast<int>(positive_int("connect_stall", pp.connect_stall));
+  pp.connect_shortcut_gain = p.number_or("connect_shortcut_gain", pp.connect_shortcut_gain);
+  if (!(pp.connect_shortcut_gain >= 0.0)) p.fail("connect_shortcut_gain", "a non-negative fraction of the path's length");
   p.reject_unknown_keys();
 }
 

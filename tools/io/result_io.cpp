@@ -72,6 +72,9 @@ nlohmann::json result_json(const ScenarioFile& s, const CollisionWorld& world, c
   if (r.status == Status::ArmTubeBlocked) {
     out["diagnostics"]["blocked_layer"] = r.blocked_layer;
     out["diagnostics"]["blocked_by"] = contact_json(world, r.blocked_contact);
+    // Every arm configuration within rho of that layer collides through the
+    // rigid shape blocked_by.a, whatever the hand does (docs/PLANNER.md).
+    out["diagnostics"]["arm_must_leave_line"] = true;
   }
   return out;
 }

@@ -78,7 +78,7 @@ bool reports_dimension(const std::string& planner) {
   return false;
 }
 
-const char* default_planner() { return "pmd"; }
+const char* default_planner() { return "pmd-connect"; }
 
 PlanRun& run_planner(const ScenarioFile& s, const std::string& planner, const PlannerParams& params) {
   if (planner == "prm") return run_one<PrmPlanner<>>(s, params);

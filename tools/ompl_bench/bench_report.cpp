@@ -8,10 +8,12 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "run_planner.hpp"
+
 namespace handplan::ompl_bench {
 namespace {
 
-bool is_handplan(const std::string& planner) { return planner == "pmd" || planner == "prm" || planner == "rrtc"; }
+bool is_handplan(const std::string& planner) { return io::known_planner(planner); }
 
 std::ofstream open_out(const std::string& path) {
   std::ofstream out(path);
@@ -50,7 +52,7 @@ nlohmann::json summary_rows(const ScenarioRuns& scenario) {
   double pmd_time = kNaN, pmd_cpu = kNaN, pmd_checks = kNaN;
   for (const PlannerRuns& p : scenario.planners) {
     std::vector<double> times, cpu, thread_cpu, nodes, checks, lengths, dims;
-    double natural_sum = 0.0, natural_max = 0.0;
+    double natural_sum = 0.0, natural_max = 0.0, radius_sum = 0.0;
     int solved = 0;
     int capacity_runs = 0;  // handplan's runs that filled a buffer (OMPL's have no such end)
     for (const RunRecord& r : p.runs) {
@@ -64,6 +66,7 @@ nlohmann::json summary_rows(const ScenarioRuns& scenario) {
       lengths.push_back(r.path_length);
       if (std::isfinite(r.dimension)) dims.push_back(r.dimension);
       natural_sum += r.naturalness_mean;
+      radius_sum += r.pmd_radius_mean;
       natural_max = solved == 0 ? r.naturalness_max : std::max(natural_max, r.naturalness_max);
       ++solved;
     }
@@ -87,9 +90,10 @@ nlohmann::json summary_rows(const ScenarioRuns& scenario) {
         {"median_nodes", number_or_null(quantile(nodes, 0.5))},
         {"median_checks", number_or_null(median_checks)},
         {"median_path_length", number_or_null(quantile(lengths, 0.5))},
-        {"median_dimension", number_or_null(p.planner == "pmd" ? quantile(dims, 0.5) : kNaN)},
+        {"median_dimension", number_or_null(io::reports_dimension(p.planner) ? quantile(dims, 0.5) : kNaN)},
         {"naturalness_mean", solved > 0 ? nlohmann::json(natural_sum / solved) : nlohmann::json(nullptr)},
         {"naturalness_max", solved > 0 ? nlohmann::json(natural_max) : nlohmann::json(nullptr)},
+        {"pmd_radius_mean", solved > 0 ? nlohmann::json(radius_sum / solved) : nlohmann::json(nullptr)},
         {"capacity_exhausted_runs", capacity_runs},
         {"median_cpu_us", number_or_null(median_cpu)},
         {"median_thread_cpu_us", number_or_null(quantile(thread_cpu, 0.5))},

@@ -1,7 +1,7 @@
 // handplan-ompl-bench SCENARIO... [--runs N] [--seed S] [--json] [--log FILE] [--csv FILE]
 //                    [--time-limit SECONDS] [--planners a,b,...]
-// handplan's planners (pmd, prm, rrtc: in this process, exactly as `handplan
-// bench` runs them) and OMPL's PRM, LazyPRM, RRTConnect and KPIECE1 (each
+// handplan's planners (pmd, pmd-connect, prm, rrtc: in this process, exactly
+// as `handplan bench` runs them) and OMPL's PRM, LazyPRM, RRTConnect and KPIECE1 (each
 // (planner, seed) in a child process of its own) on the same scenarios, seeds
 // and collision checker. Prints per (scenario, planner) the success rate,
 // median and p95 wall time, CPU time, collision checks, path length,
@@ -38,8 +38,12 @@ constexpr int kExitBadInput = 2;
 
 struct Options {
   std::vector<std::string> scenarios;
-  std::vector<std::string> planners{"pmd",      "prm",          "rrtc",           "ompl-prm",
-                                    "ompl-lazyprm", "ompl-rrtconnect", "ompl-kpiece"};
+  // handplan's planners (run_planner.hpp), then OMPL's.
+  std::vector<std::string> planners = [] {
+    std::vector<std::string> all = hp::io::planner_name_list();
+    for (const std::string& p : ob::ompl_planner_names()) all.push_back(p);
+    return all;
+  }();
   int runs = 20;
   std::uint64_t seed = 1;
   bool json = false;
@@ -148,10 +152,11 @@ ob::RunRecord run_handplan(const hp::io::ScenarioFile& s, const std::string& pla
   rec.nodes = run.result.nodes;
   if (rec.solved) {
     rec.path_length = run.result.path_length;
-    if (planner == "pmd") rec.dimension = run.result.dimension;
+    if (hp::io::reports_dimension(planner)) rec.dimension = run.result.dimension;
     const hp::io::Naturalness n = hp::io::path_naturalness(*s.robot, run.result.path.data(), run.result.path.size());
     rec.naturalness_mean = n.mean;
     rec.naturalness_max = n.max;
+    rec.pmd_radius_mean = n.radius_mean;
   }
   return rec;
 }
@@ -208,8 +213,10 @@ void print_threads(std::ostream& out, const nlohmann::json& rows) {
 int run(const Options& opt) {
   for (const auto& p : opt.planners) {
     if (!hp::io::known_planner(p) && !ob::is_ompl_planner(p)) {
-      std::cerr << "handplan-ompl-bench: --planners: expected names from " << hp::io::planner_names()
-                << ", ompl-prm, ompl-lazyprm, ompl-rrtconnect, ompl-kpiece; got '" << p << "'\n";
+      std::string ompl;
+      for (const std::string& name : ob::ompl_planner_names()) ompl += ", " + name;
+      std::cerr << "handplan-ompl-bench: --planners: expected names from " << hp::io::planner_names() << ompl
+                << "; got '" << p << "'\n";
       return kExitBadInput;
     }
   }

@@ -215,6 +215,7 @@ RunRecord run_ompl_query(const io::ScenarioFile& s, const PlannerParams& params,
     const io::Naturalness n = io::path_naturalness(*s.robot, waypoints);
     rec.naturalness_mean = n.mean;
     rec.naturalness_max = n.max;
+    rec.pmd_radius_mean = n.radius_mean;
   }
   return rec;
 }

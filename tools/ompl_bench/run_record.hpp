@@ -32,6 +32,7 @@ struct RunRecord {
   double dimension = kNaN;       // pmd: the j that solved it
   double naturalness_mean = kNaN;
   double naturalness_max = kNaN;
+  double pmd_radius_mean = kNaN;  // naturalness.hpp's PMD radius, averaged along the path
   std::map<std::string, std::string> settings;  // OMPL: the planner's and the space's parameters
   std::string error;            // a child that failed (crashed, timed out, threw)
 };
@@ -56,6 +57,7 @@ inline nlohmann::json to_json(const RunRecord& r) {
           {"dimension", number_or_null(r.dimension)},
           {"naturalness_mean", number_or_null(r.naturalness_mean)},
           {"naturalness_max", number_or_null(r.naturalness_max)},
+          {"pmd_radius_mean", number_or_null(r.pmd_radius_mean)},
           {"settings", r.settings},
           {"error", r.error}};
 }
@@ -78,6 +80,7 @@ inline RunRecord record_from_json(const nlohmann::json& j) {
   r.dimension = number_or_nan(j.at("dimension"));
   r.naturalness_mean = number_or_nan(j.at("naturalness_mean"));
   r.naturalness_max = number_or_nan(j.at("naturalness_max"));
+  r.pmd_radius_mean = number_or_nan(j.at("pmd_radius_mean"));
   r.settings = j.at("settings").get<std::map<std::string, std::string>>();
   r.error = j.at("error").get<std::string>();
   return r;

@@ -4,7 +4,7 @@
 // Writes DIR/scaling.csv (one row per arm, obstacle count and planner),
 // DIR/runs.csv (one row per run), DIR/scaling.svg (the plot) and the scenes
 // it planned in DIR/scenes/.
-//   handplan-scaling --runs N --out DIR [--counts 1,2,...] [--planners pmd,prm,rrtc]
+//   handplan-scaling --runs N --out DIR [--counts 1,2,...] [--planners a,b,...]
 //                    [--arms sah_arm3,sah_tx90] [--clutter-seed S] [--max-checks M]
 #include <CLI/CLI.hpp>
 
@@ -27,7 +27,7 @@ int main(int argc, char** argv) {
       ->delimiter(',')
       ->check(CLI::Range(1, 64))
       ->capture_default_str();
-  app.add_option("--planners", opt.planners, "Planners: pmd, prm, rrtc")->delimiter(',')->capture_default_str();
+  app.add_option("--planners", opt.planners, "Planners: " + handplan::io::planner_names())->delimiter(',')->capture_default_str();
   app.add_option("--arms", arms, "Arms: sah_arm3 (iros09-scenario1), sah_tx90 (tx90-scenario1)")
       ->delimiter(',')
       ->check(CLI::IsMember({"sah_arm3", "sah_tx90"}))

@@ -11,6 +11,8 @@
 #include <string>
 #include <vector>
 
+#include "run_planner.hpp"
+
 namespace handplan::scaling {
 
 // An arm of the study: its robot and the base scenario the clutter grows from.
@@ -26,7 +28,7 @@ std::vector<ArmCase> default_arms(const std::string& config_dir);
 struct ScalingOptions {
   int runs = 5;                                      // seeds 1..runs per point
   std::vector<int> counts{1, 2, 4, 8, 16, 32, 64};   // obstacles in the scene (the table included)
-  std::vector<std::string> planners{"pmd", "prm", "rrtc"};
+  std::vector<std::string> planners = io::planner_name_list();
   std::vector<ArmCase> arms;
   std::uint64_t clutter_seed = 1;
   std::int64_t max_checks = 300000;                  // per run; a run that spends them fails

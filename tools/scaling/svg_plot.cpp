@@ -50,7 +50,8 @@ std::string linear_label(double v) {
 }
 
 const char* colour(const std::string& planner, int index) {
-  static const std::map<std::string, const char*> known{{"pmd", "#1f77b4"}, {"prm", "#d62728"}, {"rrtc", "#2ca02c"}};
+  static const std::map<std::string, const char*> known{
+      {"pmd", "#1f77b4"}, {"pmd-connect", "#9467bd"}, {"prm", "#d62728"}, {"rrtc", "#2ca02c"}};
   static const char* const others[] = {"#9467bd", "#ff7f0e", "#8c564b", "#e377c2"};
   const auto it = known.find(planner);
   return it != known.end() ? it->second : others[index % 4];

@@ -48,17 +48,30 @@ void rigid_points(const Shape& shape, std::vector<Vec3>& out) {
 struct RigidPoint {
   int shape = -1;
   Vec3 at_mid = Vec3::Zero();
-  double clearance = 0.0;  // m: its distance to where it is at start and goal, the nearer one, less the shape's reach
+  double clearance = 0.0;  // m: a box side that keeps clear of the shape at start and goal (about)
+  double spread = 0.0;     // m: how far the point moves over the tube's box at the layer
 };
 
 // The rigid point at q_mid that lies farthest from its own positions at
 // q_start and q_goal: a blocker around it can leave start and goal free.
 RigidPoint farthest_rigid_point(const RobotModel& robot, const DofVector& q_start, const DofVector& q_mid,
-                                const DofVector& q_goal) {
+                                const DofVector& q_goal, double rho) {
   FramePoses ps, pm, pg;
   forward_kinematics(robot, q_start, ps);
   forward_kinematics(robot, q_mid, pm);
   forward_kinematics(robot, q_goal, pg);
+  // The tube box's corners at the layer (rho normalized around q_mid's arm).
+  const int a = robot.arm_dofs;
+  std::vector<FramePoses> corners(static_cast<std::size_t>(1) << a);
+  for (std::size_t c = 0; c < corners.size(); ++c) {
+    DofVector q = q_mid;
+    for (int i = 0; i < a; ++i) {
+      const DofModel& d = robot.dofs[static_cast<std::size_t>(i)];
+      const double x = normalize(d, q_mid[i]) + (((c >> i) & 1) ? rho : -rho);
+      q[i] = denormalize(d, std::fmin(1.0, std::fmax(0.0, x)));
+    }
+    forward_kinematics(robot, q, corners[c]);
+  }
   RigidPoint best;
   std::vector<Vec3> pts;
   for (int sh = 0; sh < robot.shape_count; ++sh) {
@@ -71,14 +84,19 @@ RigidPoint farthest_rigid_point(const RobotModel& robot, const DofVector& q_star
     for (const Vec3& local : pts) {
       const Vec3 m = pm.world[f].apply(local);
       const double d = std::fmin((m - ps.world[f].apply(local)).norm(), (m - pg.world[f].apply(local)).norm());
-      if (d - reach > best.clearance) {
+      double spread = 0.0;
+      for (const FramePoses& c : corners) spread = std::fmax(spread, (c.world[f].apply(local) - m).norm());
+      // The box must hold the point's spread and stay clear of the shape at start and goal.
+      if (d - reach - spread > best.clearance - best.spread) {
         best.shape = sh;
         best.at_mid = m;
         best.clearance = d - reach;
+        best.spread = spread;
       }
     }
   }
-  best.clearance *= 2.0;  // a box side: twice the free distance around the point
+  best.clearance *= 2.0;  // box sides: twice the distances around the point
+  best.spread *= 2.0;
   return best;
 }
 
@@ -216,12 +234,13 @@ DetourResult make_detour(const std::string& base_path, const DetourOptions& opt)
       // palm) at θ_k that lies farthest from where it is at start and goal.
       DofVector q_mid = q_start;
       for (int i = 0; i < a; ++i) q_mid[i] = denormalize(robot.dofs[static_cast<std::size_t>(i)], theta[i]);
-      const RigidPoint target = farthest_rigid_point(robot, q_start, q_mid, q_goal);
-      if (target.shape < 0 || target.clearance < opt.blocker_min) continue;
+      const RigidPoint target = farthest_rigid_point(robot, q_start, q_mid, q_goal, s.params.rho);
+      const double smallest = std::fmax(opt.blocker_min, opt.spread_cover * target.spread);
+      if (target.shape < 0 || target.clearance < smallest) continue;
       const Vec3 p = target.at_mid;
       Vec3 size;
       const double largest = std::fmin(opt.blocker_max, target.clearance);
-      for (int c = 0; c < 3; ++c) size[c] = rng.uniform(opt.blocker_min, largest);
+      for (int c = 0; c < 3; ++c) size[c] = rng.uniform(smallest, std::fmax(smallest, largest));
       const ObstacleSpec blocker =
           box_obstacle("detour_blocker", p + in_ball(rng, 0.01), random_rotation(rng), size, to_rad);
       w.push(blocker.obstacle);

@@ -30,6 +30,10 @@ struct DetourOptions {
   double arm_jitter = 0.12;           // start and goal arm joints within this (normalized) of the base's
   double blocker_min = 0.07;          // m: the blocker box's sides, uniform in [min, max]
   double blocker_max = 0.14;
+  // The blocker's sides at least this times how far its point moves over the
+  // tube's box at the layer (0: blocker_min alone; a long arm such as the
+  // TX90's, whose points move far over a small box, wants 1).
+  double spread_cover = 0.0;
   std::vector<std::string> keep{"floor"};  // base obstacles kept, by name
   int reference_runs = 3;
   std::int64_t reference_checks = 150000;

@@ -23,6 +23,9 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--blocker-min", opt.blocker_min, "Smallest side of the blocker box (m)")->capture_default_str();
   app.add_option("--blocker-max", opt.blocker_max, "Largest side of the blocker box (m)")->capture_default_str();
+  app.add_option("--spread-cover", opt.spread_cover,
+                 "Blocker sides at least this times how far its point moves over the tube's box")
+      ->capture_default_str();
   app.add_option("--keep", keep, "Base obstacles to keep: names separated by commas, or none")->capture_default_str();
   app.add_option("--reference-runs", opt.reference_runs, "RRT-Connect seeds that must each solve")->capture_default_str();
   app.add_option("--reference-checks", opt.reference_checks, "Check budget of each reference run")->capture_default_str();

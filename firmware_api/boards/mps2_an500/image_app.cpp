@@ -34,7 +34,7 @@ int to_obstacles(const Scene& scene) noexcept {
 }
 
 // The C API passes the seed, the check budget, the dimension cap and the edge
-// mode; everything else is the planner's default.
+// mode; everything else is the planners' default.
 bool params_match_api(const PlannerParams& p) noexcept {
   PlannerParams d;
   d.seed = p.seed;
@@ -44,7 +44,8 @@ bool params_match_api(const PlannerParams& p) noexcept {
   return p.delta == d.delta && p.n_per_dim == d.n_per_dim && p.rho == d.rho && p.max_trials == d.max_trials &&
          p.layer_trial_budget == d.layer_trial_budget && p.layer_trial_budget_dims == d.layer_trial_budget_dims &&
          p.max_nodes == d.max_nodes && p.k_neighbors == d.k_neighbors && p.edge_resolution == d.edge_resolution &&
-         p.ordering == d.ordering && p.lazy_order == d.lazy_order && p.smoothing == d.smoothing && p.smoothing_attempts == d.smoothing_attempts;
+         p.ordering == d.ordering && p.lazy_order == d.lazy_order && p.smoothing == d.smoothing && p.smoothing_attempts == d.smoothing_attempts &&
+         p.rrt_step == d.rrt_step && p.connect_stall == d.connect_stall && p.connect_shortcut_gain == d.connect_shortcut_gain;
 }
 
 std::uint64_t now(TickSource ticks) noexcept { return ticks != nullptr ? ticks() : 0; }
@@ -82,6 +83,7 @@ ImageRun plan_embedded(std::int64_t step_budget, TickSource ticks) noexcept {
 
   handplan_config config;
   handplan_default_config(&config);
+  run.planner = config.planner;
   config.robot = &robot;
   config.hal = &g_hal;
   config.arm_dofs = robot.model.arm_dofs;
@@ -147,6 +149,7 @@ void write_image_result(JsonWriter& w, const ImageRun& run, double time_us) noex
   path.waypoints = s.solved ? run.waypoint_count : 0;
   path.dof_count = run.info.dof_count;
   PlanJsonMeta meta;
+  meta.planner = handplan_planner_name(run.planner);
   if (g_req != nullptr) {
     meta.mode = g_req->params.mode == EdgeMode::Paper ? "paper" : "lazy";
     meta.seed = g_req->params.seed;

@@ -26,6 +26,7 @@ struct ImageRun {
   handplan_status status = HANDPLAN_ERR_INVALID_ARGUMENT;  // the plan's end, or the first failed call's status
   const char* failed_call = nullptr;                       // that call's name; null: none failed
   bool params_match = true;     // the scenario's planner block holds only what the C API can pass
+  int planner = HANDPLAN_PLANNER_PMD_CONNECT;  // the configuration's (handplan_planner)
   handplan_plan_info info{};
   int waypoint_count = 0;
   // Timing in `ticks` units (0 without a tick source).

@@ -170,6 +170,8 @@ void write_plan_members(JsonWriter& w, const embedded::ScenarioInfo& s, const Pl
     w.value(r.blocked_layer);
     w.key("blocked_by");
     write_contact(w, world, r.blocked_contact);
+    w.key("arm_must_leave_line");
+    w.value(true);
   }
   w.end_object();
 }

@@ -39,7 +39,7 @@ struct PathView {
 };
 
 struct PlanJsonMeta {
-  const char* planner = "pmd";
+  const char* planner = "pmd-connect";
   const char* mode = "lazy";
   std::uint64_t seed = 1;
   double time_us = 0.0;

@@ -35,7 +35,7 @@ extern "C" {
 
 /* Bumped whenever a struct layout or a function signature of this API
  * changes; the structs carry it and init / plan_begin refuse other values. */
-#define HANDPLAN_ABI_VERSION 2
+#define HANDPLAN_ABI_VERSION 3
 
 /* The library's version, "MAJOR.MINOR.PATCH"; a static string. */
 const char* handplan_version(void);
@@ -59,6 +59,16 @@ typedef struct handplan_capacities {
   int max_obstacles;       /* 0: the build's maximum */
 } handplan_capacities;
 
+/* The planner a context plans with (docs/PLANNER.md says which to choose when). */
+typedef enum handplan_planner {
+  HANDPLAN_PLANNER_PMD_CONNECT = 0, /* the default: RRT-Connect with the hand in the PMD
+                                       subspace SC^j and the arm free (it detours) */
+  HANDPLAN_PLANNER_PMD = 1          /* the paper's FIND PATH: the arm near the start-goal line */
+} handplan_planner;
+/* "pmd-connect", "pmd" (the `handplan plan --planner` names; "unknown_planner"
+ * for another value). A static string. */
+const char* handplan_planner_name(int planner);
+
 typedef struct handplan_config {
   int abi_version;                 /* HANDPLAN_ABI_VERSION */
   const handplan_robot* robot;     /* copied by init */
@@ -76,12 +86,14 @@ typedef struct handplan_config {
   int heartbeat_timeout_cycles;    /* a device heartbeat unchanged this long is a fault */
   double start_tolerance;          /* rad: execute needs the robot this close to the path's start */
   double rest_velocity;            /* rad/s: below it on every joint the robot counts as at rest */
+  int planner;                     /* handplan_planner; 0: HANDPLAN_PLANNER_PMD_CONNECT */
   handplan_capacities capacities;
 } handplan_config;
 
 /* Fills *config with abi_version and the defaults: period 0.001 s, following
  * error 0.02 rad for 3 cycles, heartbeat timeout 20 cycles, start tolerance
- * 0.01 rad, rest velocity 0.03 rad/s (above the sensors' velocity noise), capacities 0 (the build's); robot,
+ * 0.01 rad, rest velocity 0.03 rad/s (above the sensors' velocity noise),
+ * planner HANDPLAN_PLANNER_PMD_CONNECT, capacities 0 (the build's); robot,
  * hal and the limits NULL (the caller must set them). */
 void handplan_default_config(handplan_config* config);
 /* The capacities this build was compiled with. */
@@ -89,7 +101,8 @@ handplan_status handplan_build_capacities(handplan_capacities* out);
 
 /* Copies the robot, binds the devices (configure, activate), reads their
  * state and holds the robot where it is. Errors: INVALID_ARGUMENT (null, a
- * wrong size, a limit that is not finite and positive, a bad period),
+ * wrong size, a limit that is not finite and positive, a bad period, an
+ * unknown planner),
  * ABI_MISMATCH, CAPACITY_EXHAUSTED (a capacity above the build's), HAL (a
  * device refused a transition, or its joint count differs from the robot's),
  * BUSY (already initialized: shutdown first). */
@@ -139,26 +152,28 @@ typedef struct handplan_plan_request {
   int dof_count;             /* arm_dofs + 13 */
   uint64_t seed;             /* the planner's random stream: same seed, same path */
   int64_t max_checks;        /* total collision-check budget; 0: none */
-  int max_dimension;         /* highest PMD dimension j to try; 0: all */
-  int edge_mode;             /* handplan_edge_mode */
+  int max_dimension;         /* highest PMD dimension j to try (PMD-Connect: its last stage); 0: all */
+  int edge_mode;             /* handplan_edge_mode (FIND PATH's roadmap edges; PMD-Connect ignores it) */
 } handplan_plan_request;
 
 /* Fills *request with abi_version and the defaults (seed 1, lazy edges, no
  * limits); start, goal NULL, dof_count 0. */
 void handplan_default_plan_request(handplan_plan_request* request);
 
-/* Starts a query (the paper's FIND PATH on the PMD subspaces). Errors:
- * INVALID_ARGUMENT, ABI_MISMATCH, OUT_OF_RANGE, NOT_IN_PMD_MAP,
- * START_IN_COLLISION, GOAL_IN_COLLISION, CAPACITY_EXHAUSTED (the line needs
- * more arm layers than the build holds), BUSY (executing), NOT_INITIALIZED,
- * FAULTED. A query already in progress is abandoned. Ok: call plan_step(). */
+/* Starts a query with the configuration's planner. Errors: INVALID_ARGUMENT,
+ * ABI_MISMATCH, OUT_OF_RANGE, NOT_IN_PMD_MAP, START_IN_COLLISION,
+ * GOAL_IN_COLLISION, CAPACITY_EXHAUSTED (FIND PATH: the line needs more arm
+ * layers than the build holds), BUSY (executing), NOT_INITIALIZED, FAULTED.
+ * A query already in progress is abandoned. Ok: call plan_step(). */
 handplan_status handplan_plan_begin(const handplan_plan_request* request);
 /* Works until about `check_budget` collision checks more are spent (0: to
  * the end; a unit of work that makes no check, such as connecting a node in
  * lazy mode, counts as one check; a graph search runs only at the start of
  * a step; a step may overrun by one unit of work, at most k edges) and
  * returns IN_PROGRESS, or the query's end: OK (solved), NO_PATH,
- * ARM_PATH_BLOCKED, BUDGET_EXHAUSTED, CANCELLED, CAPACITY_EXHAUSTED. After
+ * ARM_TUBE_BLOCKED (FIND PATH only: proven unsolvable with the arm near its
+ * line; PMD-Connect can detour), BUDGET_EXHAUSTED, CANCELLED,
+ * CAPACITY_EXHAUSTED. After
  * the end it returns the same status again. NO_PLAN if no query was begun. */
 handplan_status handplan_plan_step(int64_t check_budget);
 /* Asks the query in progress to stop at its next sample (any thread). */
@@ -167,14 +182,14 @@ handplan_status handplan_plan_cancel(void);
 typedef struct handplan_plan_info {
   int status;                /* the query's status so far (IN_PROGRESS while planning) */
   int solved;                /* 1: a path is ready */
-  int dimension;             /* the PMD dimension j that solved it */
+  int dimension;             /* the PMD dimension j that solved it (PMD-Connect: its stage) */
   int nodes;
   int edges;
   int64_t collision_checks;
   double path_length;        /* normalized joint units, as `handplan plan --json` */
   int waypoint_count;
   int dof_count;
-  int k_max;                 /* arm configurations on the line */
+  int k_max;                 /* FIND PATH: arm configurations on the line (PMD-Connect: 0) */
 } handplan_plan_info;
 
 /* The current (or last) query's figures. NOT_INITIALIZED, INVALID_ARGUMENT (null). */

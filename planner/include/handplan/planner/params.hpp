@@ -56,6 +56,9 @@ struct PlannerParams {
   // rrt_step iterations stalled by the hand since the trees last came closer
   // (docs/PLANNER.md, "pmd-connect: raising j").
   int connect_stall = 10;
+  // pmd-connect: a shortcut of the found path is checked only if it saves at
+  // least this fraction of the path's length (docs/PLANNER.md).
+  double connect_shortcut_gain = 0.03;
 };
 
 }  // namespace handplan

@@ -72,10 +72,6 @@ enum class FailureCause : std::uint8_t { Hand, Arm, Segment };
 inline constexpr int kFailureCauses = 3;
 // The trees' gap counts as shrunk when it falls below (1 - this) times its best.
 inline constexpr double kConnectGapShrink = 0.05;
-// A shortcut of the found path is checked only if it saves at least this
-// fraction of the path's length (docs/PLANNER.md, "pmd-connect": its paths
-// are nearly straight, and smaller shortcuts cost more checks than they save).
-inline constexpr double kConnectShortcutGain = 0.03;
 
 template <int MaxNodes = kConnectNodes>
 class PmdConnectPlanner {
@@ -349,7 +345,8 @@ Status PmdConnectPlanner<MaxNodes>::begin(const PlanRequest& request, PlanResult
   req_ = request;
   const PlannerParams& p = req_.params;
   if (check_full_space_params(p, MaxNodes) != Status::Ok || !(p.rrt_step > 0.0) || !std::isfinite(p.rrt_step) ||
-      p.connect_stall <= 0 || p.max_dimension < 0) {
+      p.connect_stall <= 0 || p.max_dimension < 0 || !(p.connect_shortcut_gain >= 0.0) ||
+      !std::isfinite(p.connect_shortcut_gain)) {
     return result.status = Status::InvalidArgument;
   }
   limit_ = full_space_node_limit(p, MaxNodes);
@@ -510,7 +507,10 @@ Status PmdConnectPlanner<MaxNodes>::found(PlanResult& result) noexcept {
   smooth_local_ = Local(CheckerValidity{&checker_}, p.edge_resolution);
   ShortcutOptions options;
   options.max_attempts = p.smoothing && result.path.size() > 2 ? p.smoothing_attempts : 0;
-  options.min_improvement = kConnectShortcutGain * path_length(result.path);
+  // Only shortcuts that save planner.connect_shortcut_gain of the length are
+  // checked: the paths are nearly straight, smaller ones cost more checks than
+  // they save (docs/PLANNER.md).
+  options.min_improvement = p.connect_shortcut_gain * path_length(result.path);
   smoothing_.begin(result.path, smooth_local_, rng_, options);
   phase_ = Phase::Smooth;
   return Status::Ok;
