@@ -88,6 +88,25 @@ bool box_inside(const Shape& o, const Vec3& lo, const Vec3& hi, double depth) no
   return true;
 }
 
+// A world box around the obstacle (convex obstacles: none, they cover nothing).
+void obstacle_bounds(const Shape& o, Vec3& lo, Vec3& hi) noexcept {
+  Vec3 half = Vec3::Zero();
+  switch (o.type) {
+    case ShapeType::Box: half = o.local.R.cwiseAbs() * o.half_extents; break;
+    case ShapeType::Sphere: half = Vec3::Constant(o.radius); break;
+    case ShapeType::Cylinder:
+    case ShapeType::Capsule:
+      half = o.local.R.col(2).cwiseAbs() * o.half_length + Vec3::Constant(o.radius);
+      break;
+    case ShapeType::Convex:
+      lo = Vec3::Constant(1.0);
+      hi = Vec3::Constant(-1.0);  // empty
+      return;
+  }
+  lo = o.local.t - half;
+  hi = o.local.t + half;
+}
+
 struct Prover {
   const RobotModel& robot;
   const Scene& scene;
