@@ -97,7 +97,7 @@ TEST_CASE("pmd-connect: the paper's scenes at j <= 2, every path valid and its h
       }
       in_subspace += all ? 1 : 0;
     }
-    MESSAGE(name << ": " << solved << "/" << runs << " solved, " << low << " at j <= 2");
+    MESSAGE(std::string(name) << ": " << solved << "/" << runs << " solved, " << low << " at j <= 2");
     CHECK(solved == runs);
     CHECK(low >= static_cast<int>(std::ceil(0.95 * runs)));
     CHECK(in_subspace == solved);

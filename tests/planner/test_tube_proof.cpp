@@ -32,16 +32,21 @@ std::vector<DofVector> arm_layers(const io::ScenarioFile& s, const ConfigChecker
   return layers;
 }
 
-// Random configurations with the arm in the layer's box and the hand anywhere
-// in the glove cube: how many the checker accepts.
-int accepted_samples(ConfigChecker& checker, const DofVector& centre, double rho, int samples, Rng& rng) {
+// Random configurations with the arm in the layer's box and, in turn, the
+// start's hand, the goal's (postures free of self-collision) and a hand
+// anywhere in the glove cube: how many the checker accepts.
+int accepted_samples(ConfigChecker& checker, const io::ScenarioFile& s, const DofVector& centre, double rho,
+                     int samples, Rng& rng) {
   const int a = checker.space().arm_dims();
   const int h = checker.space().hand_dims();
+  DofVector xs, xg;
+  REQUIRE(checker.space().from_joints(s.start.q, xs) == Status::Ok);
+  REQUIRE(checker.space().from_joints(s.goal.q, xg) == Status::Ok);
   int accepted = 0;
   DofVector x(a + h);
   for (int n = 0; n < samples; ++n) {
     for (int i = 0; i < a; ++i) x[i] = std::fmin(1.0, std::fmax(0.0, centre[i] + rng.uniform(-rho, rho)));
-    for (int i = 0; i < h; ++i) x[a + i] = rng.uniform();
+    for (int i = 0; i < h; ++i) x[a + i] = n % 3 == 0 ? xs[a + i] : n % 3 == 1 ? xg[a + i] : rng.uniform();
     accepted += checker.valid(x) ? 1 : 0;
   }
   return accepted;
@@ -84,7 +89,7 @@ TEST_CASE("the arm-tube proof: a box around an arm link at a layer is proven, th
     REQUIRE(checker->set_scene(scene.get()) == Status::Ok);
     const ArmBoxProof proof = prove_tube_layer(*s.robot, *scene, layers[mid], s.params.rho);
     Rng rng(11);
-    const int accepted = accepted_samples(*checker, layers[mid], s.params.rho, 2000, rng);
+    const int accepted = accepted_samples(*checker, s, layers[mid], s.params.rho, 2000, rng);
     MESSAGE("half side " << half << ": proven " << proof.proven << " after " << proof.boxes << " boxes; "
                          << accepted << " of 2000 samples of the box accepted");
     if (half > 0.05) {
@@ -93,8 +98,10 @@ TEST_CASE("the arm-tube proof: a box around an arm link at a layer is proven, th
       CHECK(rigid_shape(*s.robot, proof.shape));
       CHECK(accepted == 0);  // what is proven, no sample contradicts
     } else {
-      // A box smaller than the link's reach over the tube box proves nothing.
+      // A box smaller than the link's reach over the tube box proves nothing,
+      // and the samples find the configurations that pass it.
       CHECK_FALSE(proof.proven);
+      CHECK(accepted > 0);
     }
   }
   // A convex obstacle covers nothing (no facets to test against): not proven.

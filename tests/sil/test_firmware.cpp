@@ -236,7 +236,12 @@ TEST_CASE("firmware: every injected fault ends in a controlled stop with its own
     opt.scenario = scenario_path("iros09-scenario1");
     SilRig rig(opt);
     FirmwareSession session;
-    start_firmware(rig);
+    // The injection schedule (400 cycles in, on the joint that moves most in
+    // the first segment, detection within the bounds above) is set on FIND
+    // PATH's path for this scene and seed, whose first segment is long.
+    handplan_config config = rig.config();
+    config.planner = HANDPLAN_PLANNER_PMD;
+    start_firmware(rig, &config);
     sim::FaultInjection f;
     f.kind = fc.kind;
     f.device = fc.device;
@@ -507,12 +512,12 @@ TEST_CASE("firmware: the configuration's planner; FIND PATH reports a detour sce
   CHECK(std::string(handplan_planner_name(HANDPLAN_PLANNER_PMD_CONNECT)) == "pmd-connect");
   CHECK(std::string(handplan_planner_name(HANDPLAN_PLANNER_PMD)) == "pmd");
   CHECK(std::string(handplan_planner_name(9)) == "unknown_planner");
-  RigOptions opt;
-  opt.scenario = scenario_path("detour/detour-01");
-  SilRig rig(opt);
   handplan_shutdown();
   for (int planner : {HANDPLAN_PLANNER_PMD, HANDPLAN_PLANNER_PMD_CONNECT}) {
     CAPTURE(planner);
+    RigOptions opt;
+    opt.scenario = scenario_path("detour/detour-01");
+    SilRig rig(opt);  // fresh devices: shutdown leaves them shut down
     FirmwareSession session;
     handplan_config c = rig.config();
     c.planner = planner;

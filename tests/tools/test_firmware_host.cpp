@@ -367,6 +367,7 @@ TEST_CASE("embedded scenario: plans exactly like the JSON one, and the firmware 
     board::TextSink sink{[](const char* t, void* ctx) { static_cast<std::string*>(ctx)->append(t); }, &text};
     board::JsonWriter w(sink);
     board::PlanJsonMeta fmeta;
+    fmeta.planner = "pmd";  // a FIND PATH result, as the CLI's meta says
     fmeta.seed = embedded_request.params.seed;
     fmeta.time_us = 1234.5;
     board::PathView path;

@@ -290,7 +290,7 @@ TEST_CASE("detour scenes: valid ends, the direct motion collides, the tube prove
   for (const auto& f : files) {
     INFO(f);
     const io::ScenarioFile s = io::load_scenario(f);
-    arm3 += s.robot->name == Name("sah_arm3") ? 1 : 0;
+    arm3 += std::string(s.robot->name.c_str()) == "sah_arm3" ? 1 : 0;
     scenes::SceneProbe probe(s);
     CHECK(probe.start().valid);
     CHECK(probe.goal().valid);
@@ -305,7 +305,8 @@ TEST_CASE("detour scenes: valid ends, the direct motion collides, the tube prove
     const int layer = result->blocked_layer;
     REQUIRE(layer > 0);
     REQUIRE(layer < result->k_max - 1);
-    // The claim, sampled: the layer's arm box with hands from the glove cube.
+    // The claim, sampled: the layer's arm box with, in turn, the start's hand,
+    // the goal's and a hand from the glove cube.
     ConfigChecker& checker = pmd->checker();
     DofVector xs, xg;
     REQUIRE(checker.space().from_joints(s.start.q, xs) == Status::Ok);
@@ -318,7 +319,7 @@ TEST_CASE("detour scenes: valid ends, the direct motion collides, the tube prove
     for (int n = 0; n < samples; ++n) {
       DofVector x(a + h);
       for (int i = 0; i < a; ++i) x[i] = std::fmin(1.0, std::fmax(0.0, theta[i] + rng.uniform(-s.params.rho, s.params.rho)));
-      for (int i = 0; i < h; ++i) x[a + i] = rng.uniform();
+      for (int i = 0; i < h; ++i) x[a + i] = n % 3 == 0 ? xs[a + i] : n % 3 == 1 ? xg[a + i] : rng.uniform();
       accepted += checker.valid(x) ? 1 : 0;
     }
     CHECK(accepted == 0);

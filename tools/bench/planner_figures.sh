@@ -5,6 +5,7 @@
 #   connect-stall.md, connect-stall.csv  pmd-connect's rule for raising j (planner.connect_stall)
 #   connect-stage.md, connect-stage.csv  pmd-connect with its stage held at j = 1, 2, 3, 5, 11
 #   connect-shortcut.md, .csv            pmd-connect's shortcut gain (planner.connect_shortcut_gain)
+#   connect-nodes.md, .csv               pmd-connect with the baselines' node cap
 #   connect-stalls.csv                   per scene, at j = 1 held: the longest stall per step, the hand's failures
 # Every ratio is against rrtc in the same `handplan bench` run (planners.md) on
 # the same seeds 1..RUNS. Needs a release build with HANDPLAN_BUILD_DEV_TOOLS.
@@ -55,6 +56,9 @@ sweep connect-stage "The stage held: j = 1 (no raise), or climbed to J at once (
 sweep connect-shortcut "planner.connect_shortcut_gain: the fraction of the length a shortcut must save to be checked" \
   "0=connect_shortcut_gain=0" "0.01=connect_shortcut_gain=0.01" "0.03=connect_shortcut_gain=0.03" \
   "0.1=connect_shortcut_gain=0.1"
+
+sweep connect-nodes "The trees' node cap: the full-space baselines' 4 096 against pmd-connect's 8 192" \
+  "4096=max_nodes=4096" "8192=max_nodes=0"
 
 echo "planner_figures: stalls at j = 1" >&2
 "$build/tools/connect_stages" "${scenes[@]}" --runs "$runs" --stall 1000000 --summary >"$out/connect-stalls.csv"
