@@ -324,3 +324,29 @@ TEST_CASE("the glove cube is not inside W^H: why the last stage samples the cube
   MESSAGE(outside << " of " << kSamples << " glove-cube samples lie outside W^H");
   CHECK(outside > kSamples / 2);
 }
+
+TEST_CASE("merge_collinear_waypoints drops the waypoints on their neighbours' segment, nothing else") {
+  DefaultWaypointPath path;
+  auto point = [](double x, double y) {
+    DofVector q(3);
+    q << x, y, 0.5;
+    return q;
+  };
+  // a run along x (two interior points, one of them off by a rounding), a corner, a run back.
+  for (const DofVector& q : {point(0, 0), point(0.1, 0), point(0.2, 1e-12), point(0.3, 0), point(0.3, 0.2),
+                             point(0.3, 0.4), point(0.1, 0.4), point(0.2, 0.4)}) {
+    path.push_back(q);
+  }
+  CHECK(merge_collinear_waypoints(path) == 3);
+  REQUIRE(path.size() == 5);
+  CHECK((path[0] - point(0, 0)).norm() == 0.0);
+  CHECK((path[1] - point(0.3, 0)).norm() == 0.0);
+  CHECK((path[2] - point(0.3, 0.4)).norm() == 0.0);
+  CHECK((path[3] - point(0.1, 0.4)).norm() == 0.0);  // a reversal is no shortcut: kept
+  CHECK((path[4] - point(0.2, 0.4)).norm() == 0.0);
+  DefaultWaypointPath two;
+  two.push_back(point(0, 0));
+  two.push_back(point(1, 1));
+  CHECK(merge_collinear_waypoints(two) == 0);
+  CHECK(two.size() == 2);
+}

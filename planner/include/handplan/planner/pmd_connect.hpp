@@ -504,6 +504,8 @@ Status PmdConnectPlanner<MaxNodes>::extend_unit(PlanResult& result, std::int64_t
 template <int MaxNodes>
 Status PmdConnectPlanner<MaxNodes>::found(PlanResult& result) noexcept {
   const PlannerParams& p = req_.params;
+  // A CONNECT's nodes lie on one straight line: one segment, one stop when executed.
+  merge_collinear_waypoints(result.path);
   smooth_local_ = Local(CheckerValidity{&checker_}, p.edge_resolution);
   ShortcutOptions options;
   options.max_attempts = p.smoothing && result.path.size() > 2 ? p.smoothing_attempts : 0;
