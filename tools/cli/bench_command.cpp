@@ -91,6 +91,17 @@ int run_bench(BenchOptions opt) {
       std::cerr << "handplan bench: " << e.what() << "\n";
       return kExitBadInput;
     }
+    // The straight start -> goal motion's naturalness, for reference (whether
+    // it is free or not): the measures of a hand moving straight between the
+    // scenario's own postures.
+    io::Naturalness straight;
+    {
+      const PlanningSpace space(s.robot.get());
+      std::vector<DofVector> line(2);
+      if (space.from_joints(s.start.q, line[0]) == Status::Ok && space.from_joints(s.goal.q, line[1]) == Status::Ok) {
+        straight = io::path_naturalness(*s.robot, line);
+      }
+    }
     for (const auto& planner : opt.planners) {
       if (!io::known_planner(planner)) {
         std::cerr << "handplan bench: --planners: expected names from " << io::planner_names() << ", got '" << planner << "'\n";
@@ -142,6 +153,8 @@ int run_bench(BenchOptions opt) {
                               {"naturalness_mean", naturalness.paths == 0 ? nlohmann::json(nullptr) : nlohmann::json(naturalness.mean())},
                               {"naturalness_max", naturalness.paths == 0 ? nlohmann::json(nullptr) : nlohmann::json(naturalness.max)},
                               {"pmd_radius_mean", naturalness.paths == 0 ? nlohmann::json(nullptr) : nlohmann::json(naturalness.radius_mean())},
+                              {"straight_naturalness_mean", straight.mean},
+                              {"straight_pmd_radius_mean", straight.radius_mean},
                               {"capacity_exhausted_runs", capacity_runs}};
         any_capacity = any_capacity || capacity_runs > 0;
         rows.push_back(row);

@@ -139,16 +139,19 @@ int table(const std::string& bench, const std::string& subject, const std::strin
           << fmt(num(r, "pmd_radius_mean"), 5) << "," << fmt(num(r, "median_path_length"), 4) << "\n";
     }
   }
-  md << "\n" << subject << " against " << baseline << " (same run):\n\n"
-     << "| scene | time ratio | checks ratio | naturalness " << subject << " / " << baseline << " | PMD radius "
-     << subject << " / " << baseline << " |\n|---|---|---|---|---|\n";
+  md << "\n" << subject << " against " << baseline << " (same run; \"straight\": the straight start-goal "
+     << "motion's value, free or not):\n\n"
+     << "| scene | time ratio | checks ratio | naturalness " << subject << " / " << baseline << " / straight | PMD radius "
+     << subject << " / " << baseline << " / straight |\n|---|---|---|---|---|\n";
   for (const auto& scene : scenes) {
     const auto s = by.at(scene).find(subject), b = by.at(scene).find(baseline);
     if (s == by.at(scene).end() || b == by.at(scene).end()) continue;
     md << "| " << scene << " | " << fmt(num(s->second, "median_us") / num(b->second, "median_us"), 2) << " | "
        << fmt(num(s->second, "median_checks") / num(b->second, "median_checks"), 2) << " | "
-       << fmt(num(s->second, "naturalness_mean"), 3) << " / " << fmt(num(b->second, "naturalness_mean"), 3) << " | "
-       << fmt(num(s->second, "pmd_radius_mean"), 3) << " / " << fmt(num(b->second, "pmd_radius_mean"), 3) << " |\n";
+       << fmt(num(s->second, "naturalness_mean"), 3) << " / " << fmt(num(b->second, "naturalness_mean"), 3) << " / "
+       << fmt(num(s->second, "straight_naturalness_mean"), 3) << " | " << fmt(num(s->second, "pmd_radius_mean"), 3)
+       << " / " << fmt(num(b->second, "pmd_radius_mean"), 3) << " / " << fmt(num(s->second, "straight_pmd_radius_mean"), 3)
+       << " |\n";
   }
   const Ratios r = compare(by, by, subject, baseline);
   md << "\nOver " << r.scenes << " scenes: geometric mean time ratio " << fmt(r.geo_time(), 3) << " (largest "

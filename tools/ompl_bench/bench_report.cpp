@@ -94,6 +94,8 @@ nlohmann::json summary_rows(const ScenarioRuns& scenario) {
         {"naturalness_mean", solved > 0 ? nlohmann::json(natural_sum / solved) : nlohmann::json(nullptr)},
         {"naturalness_max", solved > 0 ? nlohmann::json(natural_max) : nlohmann::json(nullptr)},
         {"pmd_radius_mean", solved > 0 ? nlohmann::json(radius_sum / solved) : nlohmann::json(nullptr)},
+        {"straight_naturalness_mean", number_or_null(scenario.straight_naturalness_mean)},
+        {"straight_pmd_radius_mean", number_or_null(scenario.straight_pmd_radius_mean)},
         {"capacity_exhausted_runs", capacity_runs},
         {"median_cpu_us", number_or_null(median_cpu)},
         {"median_thread_cpu_us", number_or_null(quantile(thread_cpu, 0.5))},

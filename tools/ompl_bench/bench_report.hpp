@@ -5,6 +5,7 @@
 // ompl_benchmark_statistics.py reads it into a database for Planner Arena).
 #pragma once
 
+#include <cmath>
 #include <iosfwd>
 #include <string>
 #include <vector>
@@ -24,6 +25,9 @@ struct PlannerRuns {
 struct ScenarioRuns {
   std::string scenario;   // the file's name without .json
   std::vector<PlannerRuns> planners;
+  // The straight start -> goal motion's naturalness (free or not), as `handplan bench` reports it.
+  double straight_naturalness_mean = std::nan("");
+  double straight_pmd_radius_mean = std::nan("");
 };
 
 // The q-quantile (linear between order statistics) of v; NaN when empty.

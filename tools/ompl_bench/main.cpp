@@ -246,6 +246,15 @@ int run(const Options& opt) {
 
     ob::ScenarioRuns sr;
     sr.scenario = stem(file);
+    {
+      const hp::PlanningSpace space(s.robot.get());
+      std::vector<hp::DofVector> line(2);
+      if (space.from_joints(s.start.q, line[0]) == hp::Status::Ok && space.from_joints(s.goal.q, line[1]) == hp::Status::Ok) {
+        const hp::io::Naturalness n = hp::io::path_naturalness(*s.robot, line);
+        sr.straight_naturalness_mean = n.mean;
+        sr.straight_pmd_radius_mean = n.radius_mean;
+      }
+    }
     for (const auto& planner : opt.planners) {
       ob::PlannerRuns pr;
       pr.planner = planner;
