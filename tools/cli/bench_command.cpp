@@ -1,5 +1,7 @@
 // handplan bench [SCENARIO...] [--planners a,b,...] [--modes lazy] [--runs N] [--set KEY=VALUE]... [--json]
-// Runs seeds 1..N per scenario, planner and mode in this one process. A run
+// Runs seeds 1..N per scenario, planner and mode in this one process, seed by
+// seed with every (planner, mode) in turn, so that the machine's load falls
+// on every planner alike. A run
 // that fills a buffer (capacity_exhausted) counts as unsolved in its row
 // (`capacity_exhausted_runs`); the command then exits 3 after printing every row.
 #include <algorithm>
@@ -85,7 +87,8 @@ int run_bench(BenchOptions opt) {
     }
     try {
       // The same keys, ranges and messages as a scenario's planner block.
-      io::JsonObject block(overrides(opt.set), "--set", "planner");
+      const nlohmann::json set = overrides(opt.set);  // JsonObject keeps a reference
+      io::JsonObject block(set, "--set", "planner");
       io::read_planner_block(block, s.params, nullptr);
     } catch (const io::LoadError& e) {
       std::cerr << "handplan bench: " << e.what() << "\n";
@@ -107,67 +110,84 @@ int run_bench(BenchOptions opt) {
         std::cerr << "handplan bench: --planners: expected names from " << io::planner_names() << ", got '" << planner << "'\n";
         return kExitBadInput;
       }
+    }
+    // Seed by seed, every (planner, mode) in turn: a change of the machine's
+    // load while the benchmark runs hits every planner alike.
+    struct Tally {
+      std::string planner, mode;
+      std::vector<double> times, nodes, checks, lengths, dims;
+      io::NaturalnessTally naturalness;  // hand postures vs the PMD 1-2 plane, and the PMD radius (naturalness.hpp)
+      int solved = 0;
+      int capacity_runs = 0;  // runs that ended in capacity_exhausted
+    };
+    std::vector<Tally> tallies;
+    for (const auto& planner : opt.planners) {
       for (const auto& mode : opt.modes) {
-        std::vector<double> times, nodes, checks, lengths, dims;
-        io::NaturalnessTally naturalness;  // hand postures vs the PMD 1-2 plane (naturalness.hpp)
-        int solved = 0;
-        int capacity_runs = 0;  // runs that ended in capacity_exhausted
-        for (int seed = 1; seed <= opt.runs; ++seed) {
-          PlannerParams params = s.params;
-          params.seed = static_cast<std::uint64_t>(seed);
-          params.mode = mode == "paper" ? EdgeMode::Paper : EdgeMode::Lazy;
-          const io::PlanRun& run = io::run_planner(s, planner, params);
-          if (run.result.status == Status::CapacityExhausted) {
-            // A full roadmap is this seed's failure, not the benchmark's: the row
-            // counts it (and the exit code says 3), the other runs still count.
-            ++capacity_runs;
-            std::cerr << "\nhandplan bench: " << file << ": seed " << seed << ": " << io::explain_status(s, run) << "\n";
-          } else if (is_error(run.result.status)) {
-            std::cerr << "handplan bench: " << file << ": " << io::explain_status(s, run) << "\n";
-            return kExitBadInput;
-          }
-          times.push_back(run.time_us);
-          nodes.push_back(run.result.nodes);
-          checks.push_back(static_cast<double>(run.result.collision_checks));
-          if (run.result.solved) {
-            ++solved;
-            lengths.push_back(run.result.path_length);
-            dims.push_back(run.result.dimension);
-            naturalness.add(io::path_naturalness(*s.robot, run.result.path.data(), run.result.path.size()));
-          }
-          std::cerr << "\r" << stem(file) << " " << planner << " " << mode << ": " << seed << "/" << opt.runs << std::flush;
+        tallies.push_back(Tally{});
+        tallies.back().planner = planner;
+        tallies.back().mode = mode;
+      }
+    }
+    for (int seed = 1; seed <= opt.runs; ++seed) {
+      for (Tally& t : tallies) {
+        PlannerParams params = s.params;
+        params.seed = static_cast<std::uint64_t>(seed);
+        params.mode = t.mode == "paper" ? EdgeMode::Paper : EdgeMode::Lazy;
+        const io::PlanRun& run = io::run_planner(s, t.planner, params);
+        if (run.result.status == Status::CapacityExhausted) {
+          // A full roadmap is this seed's failure, not the benchmark's: the row
+          // counts it (and the exit code says 3), the other runs still count.
+          ++t.capacity_runs;
+          std::cerr << "\nhandplan bench: " << file << ": " << t.planner << " seed " << seed << ": "
+                    << io::explain_status(s, run) << "\n";
+        } else if (is_error(run.result.status)) {
+          std::cerr << "handplan bench: " << file << ": " << io::explain_status(s, run) << "\n";
+          return kExitBadInput;
         }
-        std::cerr << "\n";
-        const double rate = static_cast<double>(solved) / opt.runs;
-        nlohmann::json row = {{"scenario", stem(file)},
-                              {"planner", planner},
-                              {"mode", mode},
-                              {"runs", opt.runs},
-                              {"success_rate", rate},
-                              {"median_us", quantile(times, 0.5)},
-                              {"p95_us", quantile(times, 0.95)},
-                              {"median_nodes", quantile(nodes, 0.5)},
-                              {"median_checks", quantile(checks, 0.5)},
-                              {"median_path_length", lengths.empty() ? nlohmann::json(nullptr) : nlohmann::json(quantile(lengths, 0.5))},
-                              {"median_dimension", dims.empty() || !io::reports_dimension(planner) ? nlohmann::json(nullptr) : nlohmann::json(quantile(dims, 0.5))},
-                              {"naturalness_mean", naturalness.paths == 0 ? nlohmann::json(nullptr) : nlohmann::json(naturalness.mean())},
-                              {"naturalness_max", naturalness.paths == 0 ? nlohmann::json(nullptr) : nlohmann::json(naturalness.max)},
-                              {"pmd_radius_mean", naturalness.paths == 0 ? nlohmann::json(nullptr) : nlohmann::json(naturalness.radius_mean())},
-                              {"straight_naturalness_mean", straight.mean},
-                              {"straight_pmd_radius_mean", straight.radius_mean},
-                              {"capacity_exhausted_runs", capacity_runs}};
-        any_capacity = any_capacity || capacity_runs > 0;
-        rows.push_back(row);
-        if (!opt.json) {
-          std::cout << std::left << std::setw(20) << stem(file) << std::setw(12) << planner << std::setw(6) << mode
-                    << std::right << std::setw(6) << opt.runs << std::setw(8) << std::fixed << std::setprecision(2)
-                    << rate << std::setw(12) << std::setprecision(3) << quantile(times, 0.5) / 1000.0 << std::setw(12)
-                    << quantile(times, 0.95) / 1000.0 << std::setw(8) << std::setprecision(0) << quantile(nodes, 0.5)
-                    << std::setw(10) << quantile(checks, 0.5) << std::setw(9) << std::setprecision(3)
-                    << (lengths.empty() ? std::nan("") : quantile(lengths, 0.5)) << std::setw(8) << std::setprecision(1)
-                    << (dims.empty() || !io::reports_dimension(planner) ? std::nan("") : quantile(dims, 0.5)) << "  " << paper_time(stem(file))
-                    << "\n";
+        t.times.push_back(run.time_us);
+        t.nodes.push_back(run.result.nodes);
+        t.checks.push_back(static_cast<double>(run.result.collision_checks));
+        if (run.result.solved) {
+          ++t.solved;
+          t.lengths.push_back(run.result.path_length);
+          t.dims.push_back(run.result.dimension);
+          t.naturalness.add(io::path_naturalness(*s.robot, run.result.path.data(), run.result.path.size()));
         }
+      }
+      std::cerr << "\r" << stem(file) << ": " << seed << "/" << opt.runs << std::flush;
+    }
+    std::cerr << "\n";
+    for (const Tally& t : tallies) {
+      const io::NaturalnessTally& naturalness = t.naturalness;
+      const bool dimension = !t.dims.empty() && io::reports_dimension(t.planner);
+      const double rate = static_cast<double>(t.solved) / opt.runs;
+      nlohmann::json row = {{"scenario", stem(file)},
+                            {"planner", t.planner},
+                            {"mode", t.mode},
+                            {"runs", opt.runs},
+                            {"success_rate", rate},
+                            {"median_us", quantile(t.times, 0.5)},
+                            {"p95_us", quantile(t.times, 0.95)},
+                            {"median_nodes", quantile(t.nodes, 0.5)},
+                            {"median_checks", quantile(t.checks, 0.5)},
+                            {"median_path_length", t.lengths.empty() ? nlohmann::json(nullptr) : nlohmann::json(quantile(t.lengths, 0.5))},
+                            {"median_dimension", dimension ? nlohmann::json(quantile(t.dims, 0.5)) : nlohmann::json(nullptr)},
+                            {"naturalness_mean", naturalness.paths == 0 ? nlohmann::json(nullptr) : nlohmann::json(naturalness.mean())},
+                            {"naturalness_max", naturalness.paths == 0 ? nlohmann::json(nullptr) : nlohmann::json(naturalness.max)},
+                            {"pmd_radius_mean", naturalness.paths == 0 ? nlohmann::json(nullptr) : nlohmann::json(naturalness.radius_mean())},
+                            {"straight_naturalness_mean", straight.mean},
+                            {"straight_pmd_radius_mean", straight.radius_mean},
+                            {"capacity_exhausted_runs", t.capacity_runs}};
+      any_capacity = any_capacity || t.capacity_runs > 0;
+      rows.push_back(row);
+      if (!opt.json) {
+        std::cout << std::left << std::setw(20) << stem(file) << std::setw(12) << t.planner << std::setw(6) << t.mode
+                  << std::right << std::setw(6) << opt.runs << std::setw(8) << std::fixed << std::setprecision(2) << rate
+                  << std::setw(12) << std::setprecision(3) << quantile(t.times, 0.5) / 1000.0 << std::setw(12)
+                  << quantile(t.times, 0.95) / 1000.0 << std::setw(8) << std::setprecision(0) << quantile(t.nodes, 0.5)
+                  << std::setw(10) << quantile(t.checks, 0.5) << std::setw(9) << std::setprecision(3)
+                  << (t.lengths.empty() ? std::nan("") : quantile(t.lengths, 0.5)) << std::setw(8) << std::setprecision(1)
+                  << (dimension ? quantile(t.dims, 0.5) : std::nan("")) << "  " << paper_time(stem(file)) << "\n";
       }
     }
   }
