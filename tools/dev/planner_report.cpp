@@ -177,7 +177,7 @@ int sweep(const std::vector<std::string>& labelled, const std::string& subject, 
   csv << "run,geo_time_ratio,max_time_ratio,geo_checks_ratio,max_checks_ratio,geo_length_ratio,min_success,"
          "scenes_above_j1,scenes\n";
   for (const auto& item : labelled) {
-    const auto eq = item.find('=');
+    const auto eq = item.rfind('=');  // a label may hold "=", a file name does not
     if (eq == std::string::npos) throw std::runtime_error("expected LABEL=FILE, got '" + item + "'");
     const std::string label = item.substr(0, eq);
     const Ratios r = compare(index(read(item.substr(eq + 1)), nullptr), base, subject, baseline);
