@@ -8,6 +8,7 @@ bool PlanningSpace::to_joints(const DofVector& x, DofVector& q) const noexcept {
   const RobotModel& r = *robot_;
   q.resize(r.dof_count);
   for (int i = 0; i < r.arm_dofs; ++i) q[i] = denormalize(r.dofs[static_cast<std::size_t>(i)], x[i]);
+  if (r.hand_dofs == 0) return true;  // an arm-only robot: no hand coordinates
   HandVector hand;
   hand_normalized(x, hand);
   bool inside = true;
@@ -43,6 +44,7 @@ Status PlanningSpace::from_joints(const DofVector& q, DofVector& x, int* bad_dof
   }
   x.resize(dims());
   for (int i = 0; i < r.arm_dofs; ++i) x[i] = normalize(r.dofs[static_cast<std::size_t>(i)], q[i]);
+  if (r.hand_dofs == 0) return Status::Ok;
   HandVector hand;
   for (int d = 0; d < kHandDofs; ++d) hand[d] = normalize(r.dofs[static_cast<std::size_t>(r.arm_dofs + d)], q[r.arm_dofs + d]);
   PmdVector glove;
@@ -59,6 +61,7 @@ Status PlanningSpace::from_joints(const DofVector& q, DofVector& x, int* bad_dof
 double PlanningSpace::joint_distance(const DofVector& a, const DofVector& b) const noexcept {
   const int n = robot_->arm_dofs;
   double sum = (a.head(n) - b.head(n)).squaredNorm();
+  if (robot_->hand_dofs == 0) return std::sqrt(sum);
   HandVector ha, hb;
   hand_normalized(a, ha);
   hand_normalized(b, hb);
@@ -132,10 +135,16 @@ bool ConfigChecker::valid(const DofVector& x, Rejection* why, Contact* contact, 
     return false;
   };
   if (!space_.to_joints(x, q_)) return reject(Rejection::JointRange);
+  if (hand_self_known == 0) {
+    ++world_.checks;
+    return reject(Rejection::HandSelf);
+  }
+  // One configuration: the one-configuration check in both kinds (a batch of
+  // one costs more than it: docs/COLLISION.md, "Batched checks").
   world_.forward(q_, poses_);
   ++world_.checks;
-  if (hand_self_known == 0) return reject(Rejection::HandSelf);
-  if (!world_.poses_free(poses_, hand_self_known < 0, c, world_.within_ranges(q_))) {
+  const bool free = world_.poses_free(poses_, hand_self_known < 0, c, world_.within_ranges(q_));
+  if (!free) {
     if (c->kind == ContactKind::Scene) return reject(Rejection::Scene);
     const RobotModel& r = space_.robot();
     const bool hand_pair = r.shapes[static_cast<std::size_t>(c->a)].hand && r.shapes[static_cast<std::size_t>(c->b)].hand;
@@ -143,6 +152,49 @@ bool ConfigChecker::valid(const DofVector& x, Rejection* why, Contact* contact, 
   }
   if (why != nullptr) *why = Rejection::None;
   return true;
+}
+
+BatchVerdict ConfigChecker::valid_batch(const DofVector* xs, int n) noexcept {
+  BatchVerdict v;
+  if (kind_ == CheckerKind::Reference || n <= 0) {
+    for (int i = 0; i < n; ++i) {
+      ++v.evaluated;
+      if (!valid(xs[i])) {
+        v.first_invalid = i;
+        return v;
+      }
+    }
+    return v;
+  }
+  for (int first = 0; first < n; first += kBatchLanes) {
+    const int count = n - first < kBatchLanes ? n - first : kBatchLanes;
+    v.evaluated += count;
+    checks_ += count;
+    // A configuration outside the hand's joint ranges is invalid without a collision check.
+    int out_of_range = -1;
+    batch_.count = count;
+    for (int l = 0; l < count; ++l) {
+      if (!space_.to_joints(xs[first + l], q_)) {
+        if (out_of_range < 0) out_of_range = l;
+        continue;
+      }
+      for (int d = 0; d < q_.size(); ++d) batch_.q[static_cast<std::size_t>(d)][static_cast<std::size_t>(l)] = q_[d];
+    }
+    if (out_of_range >= 0) {
+      world_.checks += static_cast<std::uint64_t>(count);
+      v.first_invalid = first + out_of_range;
+      v.prefix_valid = false;
+      return v;
+    }
+    BatchResult r;
+    world_.batch_free(batch_, BatchMode::AnyCollision, 0u, r);
+    if (r.colliding != 0u) {
+      v.first_invalid = first + r.first_colliding();
+      v.prefix_valid = false;
+      return v;
+    }
+  }
+  return v;
 }
 
 }  // namespace handplan

@@ -1,4 +1,5 @@
 // handplan bench [SCENARIO...] [--planners a,b,...] [--modes lazy] [--runs N] [--set KEY=VALUE]... [--json]
+//                [--plot FILE.svg] [--view-run FILE.html]
 // Runs seeds 1..N per scenario, planner and mode in this one process, seed by
 // seed with every (planner, mode) in turn, so that the machine's load falls
 // on every planner alike. A run
@@ -10,11 +11,16 @@
 #include <iostream>
 #include <memory>
 
+#include <limits>
+
+#include "bench_plot.hpp"
 #include "commands.hpp"
 #include "json_reader.hpp"
+#include "range_options.hpp"
 #include "naturalness.hpp"
 #include "planner_params_io.hpp"
 #include "run_planner.hpp"
+#include "view_page.hpp"
 
 namespace handplan::cli {
 namespace {
@@ -26,6 +32,8 @@ struct BenchOptions {
   int runs = 20;
   std::vector<std::string> set;  // KEY=VALUE: planner-block keys over every scenario's
   bool json = false;
+  std::string plot;      // SVG of the table
+  std::string view_run;  // the viewer's page of the first run
 };
 
 // The --set overrides as a planner block ("KEY=VALUE", VALUE read as JSON,
@@ -69,6 +77,15 @@ int run_bench(BenchOptions opt) {
     opt.scenarios = {std::string(HANDPLAN_CLI_CONFIG_DIR) + "/scenarios/iros09-scenario1.json",
                      std::string(HANDPLAN_CLI_CONFIG_DIR) + "/scenarios/iros09-scenario2.json"};
   }
+  std::string three_dir;
+  if (!opt.view_run.empty()) {
+    try {
+      three_dir = view::find_three_dir("");
+    } catch (const view::ViewError& e) {
+      std::cerr << "handplan bench: --view-run: " << e.what() << "\n";
+      return kExitBadInput;
+    }
+  }
   nlohmann::json rows = nlohmann::json::array();
   bool any_capacity = false;  // some run filled a buffer: exit 3 after every row is printed
   if (!opt.json) {
@@ -83,16 +100,17 @@ int run_bench(BenchOptions opt) {
       s = io::load_scenario(file);
     } catch (const io::LoadError& e) {
       std::cerr << "handplan bench: " << e.what() << "\n";
-      return kExitBadInput;
+      return exit_for_load_error(e);
     }
     try {
       // The same keys, ranges and messages as a scenario's planner block.
       const nlohmann::json set = overrides(opt.set);  // JsonObject keeps a reference
       io::JsonObject block(set, "--set", "planner");
-      io::read_planner_block(block, s.params, nullptr);
+      io::read_planner_block(block, s.params, nullptr,
+                             io::PlannerBlockLimits{s.robot->pmd.dims, s.robot->max_edge_resolution, s.robot->name.c_str()});
     } catch (const io::LoadError& e) {
       std::cerr << "handplan bench: " << e.what() << "\n";
-      return kExitBadInput;
+      return exit_for_load_error(e);
     }
     // The straight start -> goal motion's naturalness, for reference (whether
     // it is free or not): the measures of a hand moving straight between the
@@ -107,7 +125,12 @@ int run_bench(BenchOptions opt) {
     }
     for (const auto& planner : opt.planners) {
       if (!io::known_planner(planner)) {
-        std::cerr << "handplan bench: --planners: expected names from " << io::planner_names() << ", got '" << planner << "'\n";
+        std::cerr << "handplan bench: --planners: expected names from " << io::planner_names() << ", got "
+                  << io::printable(planner) << "\n";
+        return kExitBadInput;
+      }
+      if (const std::string refusal = io::planner_refusal(s, planner); !refusal.empty()) {
+        std::cerr << "handplan bench: " << file << ": --planners " << planner << ": " << refusal << "\n";
         return kExitBadInput;
       }
     }
@@ -143,6 +166,17 @@ int run_bench(BenchOptions opt) {
         } else if (is_error(run.result.status)) {
           std::cerr << "handplan bench: " << file << ": " << io::explain_status(s, run) << "\n";
           return kExitBadInput;
+        }
+        if (!opt.view_run.empty() && rows.empty() && seed == 1 && &t == &tallies.front()) {
+          // The first run of the benchmark: the first scenario, planner and mode, seed 1.
+          view::RunInfo info{t.planner, t.mode, seed, io::reports_dimension(t.planner) ? run.result.dimension : -1,
+                             "", false, ""};
+          try {
+            view::write_page(opt.view_run, view::view_data(view::request_for_run(s, run.result, info)), three_dir);
+          } catch (const std::runtime_error& e) {  // ViewError, or LoadError from the limits file
+            std::cerr << "handplan bench: --view-run: " << e.what() << "\n";
+            return kExitBadInput;
+          }
         }
         t.times.push_back(run.time_us);
         t.nodes.push_back(run.result.nodes);
@@ -192,6 +226,14 @@ int run_bench(BenchOptions opt) {
     }
   }
   if (opt.json) std::cout << rows.dump(2) << "\n";
+  if (!opt.plot.empty()) {
+    try {
+      io::write_bench_svg_file(rows, "handplan bench: " + std::to_string(opt.runs) + " seeds per planner", opt.plot);
+    } catch (const io::LoadError& e) {
+      std::cerr << "handplan bench: --plot: " << e.what() << "\n";
+      return kExitBadInput;
+    }
+  }
   return any_capacity ? kExitCapacity : kExitOk;
 }
 
@@ -205,9 +247,12 @@ void add_bench_command(CLI::App& app) {
                   "Planners to run: " + io::planner_names() + " (default " + io::default_planner() + ")")
       ->delimiter(',');
   cmd->add_option("--modes", opt->modes, "Edge modes: paper, lazy")->delimiter(',')->check(CLI::IsMember({"paper", "lazy"}));
-  cmd->add_option("--runs", opt->runs, "Seeds 1..N")->check(CLI::PositiveNumber);
+  options::add_int_option(*cmd, "--runs", opt->runs, 1, std::numeric_limits<int>::max(), "Seeds 1..N (default 20)");
   cmd->add_option("--set", opt->set, "KEY=VALUE: a planner-block key over every scenario's (repeatable)");
   cmd->add_flag("--json", opt->json, "Print one JSON array of rows on stdout");
+  cmd->add_option("--plot", opt->plot, "Also write the table as an SVG plot (median time with p95 whiskers, checks)");
+  cmd->add_option("--view-run", opt->view_run,
+                  "Also write the viewer's page (handplan view) of the first run: first scenario, planner, mode, seed 1");
   cmd->callback([opt] { set_exit_code(run_bench(*opt)); });
 }
 

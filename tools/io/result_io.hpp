@@ -20,11 +20,18 @@ struct ResultMeta {
   double time_us = 0.0;
 };
 
-// Waypoints of `result.path` (planning coordinates) as {"arm": [...], "hand": [...]}.
+// Waypoints (planning coordinates) as the result's "path": {"arm": [...],
+// "hand": [...]} in the scenario's angle unit, the first and the last exactly
+// the scenario's start and goal as written; no "hand" for an arm-only robot.
+nlohmann::json path_json(const ScenarioFile& s, const DofVector* waypoints, std::size_t count);
+
+// The result JSON of a planner run.
 nlohmann::json result_json(const ScenarioFile& s, const CollisionWorld& world, const PlanResult& result,
                            const ResultMeta& meta);
 
 // A path read back from a result file: joint values (rad) per waypoint.
 std::vector<DofVector> read_result_path(const std::string& path, const ScenarioFile& s);
+// The same from a parsed document (`file` names it in messages).
+std::vector<DofVector> result_path_from_json(const nlohmann::json& doc, const std::string& file, const ScenarioFile& s);
 
 }  // namespace handplan::io

@@ -22,6 +22,8 @@ std::vector<std::string> planner_name_list();
 bool known_planner(const std::string& name);
 // The names, comma-separated ("pmd, pmd-connect, prm, rrtc").
 std::string planner_names();
+// The same names as a list.
+std::vector<std::string> planner_list();
 // Does this planner's result carry a PMD dimension j?
 bool reports_dimension(const std::string& planner);
 // The default of `handplan plan`, `handplan bench`, the controller (docs/PLANNER.md).
@@ -32,7 +34,14 @@ struct PlanRun {
   double time_us = 0.0;          // wall time of plan(), smoothing included
   const CollisionWorld* world = nullptr;
   int bad_dof = -1;              // for OutOfRange / NotInPmdMap / InvalidArgument
+  bool init_failed = false;      // the planner refused the robot or scene (result.status says why)
+  std::string planner;           // what ran, with which parameters (for explain_status)
+  PlannerParams params;
 };
+
+// Why `planner` cannot plan `s` at all (empty when it can): the PMD planners
+// need the hand's PMD model, which an arm-only robot (hand_dofs 0) lacks.
+std::string planner_refusal(const ScenarioFile& s, const std::string& planner);
 
 // Plans `s` with `planner` and `params`; the result lives in a static buffer
 // per planner (one at a time: not re-entrant).

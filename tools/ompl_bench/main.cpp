@@ -1,5 +1,6 @@
 // handplan-ompl-bench SCENARIO... [--runs N] [--seed S] [--json] [--log FILE] [--csv FILE]
-//                    [--time-limit SECONDS] [--planners a,b,...]
+//                    [--time-limit SECONDS] [--planners a,b,...] [--checker batched|reference]
+//                    [--plot FILE.svg] [--view-run FILE.html] [--paths DIR]
 // handplan's planners (pmd, pmd-connect, prm, rrtc: in this process, exactly
 // as `handplan bench` runs them) and OMPL's PRM, LazyPRM, RRTConnect and KPIECE1 (each
 // (planner, seed) in a child process of its own) on the same scenarios, seeds
@@ -22,11 +23,14 @@
 
 #include <CLI/CLI.hpp>
 
+#include "bench_plot.hpp"
 #include "bench_report.hpp"
 #include "child_process.hpp"
 #include "naturalness.hpp"
 #include "ompl_query.hpp"
+#include "result_io.hpp"
 #include "run_planner.hpp"
+#include "view_page.hpp"
 
 namespace hp = handplan;
 namespace ob = handplan::ompl_bench;
@@ -44,12 +48,17 @@ struct Options {
     for (const std::string& p : ob::ompl_planner_names()) all.push_back(p);
     return all;
   }();
+  std::string checker = "batched";  // planner.checker for every run (both kinds in one process: run twice)
   int runs = 20;
   std::uint64_t seed = 1;
   bool json = false;
   std::string log = "handplan-ompl-bench.log";
   std::string csv = "handplan-ompl-bench.csv";
   double time_limit_s = 10.0;
+  std::string plot;      // SVG of the summary table
+  std::string view_run;  // the viewer's page of the first run of handplan's first planner
+  std::string three_dir;
+  std::string paths;  // non-empty: every solved run's path as DIR/<scenario>-<planner>-<seed>.json
 };
 
 std::string stem(const std::string& path) {
@@ -121,14 +130,22 @@ std::string method_text(const Options& opt, const hp::io::ScenarioFile& s) {
     << " / sqrt(" << n << "))\n"
     << "OMPL time limit " << opt.time_limit_s << " s per query; shortcutting: "
     << (p.smoothing ? std::to_string(p.smoothing_attempts) : std::string("0")) << " attempts\n"
+    << "collision check: " << opt.checker << " (planner.checker; OMPL's rows: the one-configuration check per "
+    << "point, ompl-rrtconnect-batched: handplan's edge check)\n"
     << "handplan planners: lazy edges, the scenario's planner block, seeds " << opt.seed << ".."
     << opt.seed + static_cast<std::uint64_t>(opt.runs) - 1 << "\n";
   return m.str();
 }
 
+hp::CheckerKind checker_kind(const std::string& name) {
+  return name == "reference" ? hp::CheckerKind::Reference : hp::CheckerKind::Batched;
+}
+
 ob::RunRecord run_handplan(const hp::io::ScenarioFile& s, const std::string& planner, std::uint64_t seed,
-                           int* exit_code) {
+                           int* exit_code, const std::string& view_file, const std::string& three_dir,
+                           hp::CheckerKind checker, const std::string& paths_dir) {
   hp::PlannerParams params = s.params;
+  params.checker = checker;
   params.seed = seed;
   params.mode = hp::EdgeMode::Lazy;  // `handplan bench`'s default mode
   const double cpu0 = process_cpu_us();
@@ -143,6 +160,17 @@ ob::RunRecord run_handplan(const hp::io::ScenarioFile& s, const std::string& pla
     *exit_code = kExitBadInput;
     return rec;
   }
+  if (!view_file.empty()) {
+    const hp::view::RunInfo info{planner, "lazy", static_cast<long long>(seed),
+                                 hp::io::reports_dimension(planner) ? run.result.dimension : -1, "", false, ""};
+    try {
+      hp::view::write_page(view_file, hp::view::view_data(hp::view::request_for_run(s, run.result, info)), three_dir);
+    } catch (const std::runtime_error& e) {  // ViewError, or LoadError from the limits file
+      std::cerr << "handplan-ompl-bench: --view-run: " << e.what() << "\n";
+      *exit_code = kExitBadInput;
+      return rec;
+    }
+  }
   rec.solved = run.result.solved;
   rec.status_enum = rec.solved ? ob::ompl_exact_solution_status() : ob::ompl_abort_status();
   rec.time_us = run.time_us;
@@ -150,6 +178,13 @@ ob::RunRecord run_handplan(const hp::io::ScenarioFile& s, const std::string& pla
   rec.main_cpu_us = rec.cpu_us;  // one thread
   rec.checks = run.result.collision_checks;
   rec.nodes = run.result.nodes;
+  if (rec.solved && !paths_dir.empty()) {
+    std::ofstream f(paths_dir + "/" + stem(s.path) + "-" + planner + "-" + std::to_string(seed) + ".json");
+    f << nlohmann::json{{"scenario", s.name}, {"planner", planner}, {"seed", seed},
+                        {"path", hp::io::path_json(s, run.result.path.data(), run.result.path.size())}}
+             .dump(1)
+      << "\n";
+  }
   if (rec.solved) {
     rec.path_length = run.result.path_length;
     if (hp::io::reports_dimension(planner)) rec.dimension = run.result.dimension;
@@ -165,7 +200,9 @@ ob::RunRecord run_ompl(const hp::io::ScenarioFile& s, const std::string& planner
                        const Options& opt) {
   ob::OmplSettings settings;
   settings.time_limit_s = opt.time_limit_s;
-  const hp::PlannerParams params = s.params;
+  if (!opt.paths.empty()) settings.path_file = opt.paths + "/" + stem(s.path) + "-" + planner + "-" + std::to_string(seed) + ".json";
+  hp::PlannerParams params = s.params;
+  params.checker = checker_kind(opt.checker);
   const auto t0 = std::chrono::steady_clock::now();
   const ob::ChildResult child = ob::run_in_child(
       [&] { return ob::to_json(ob::run_ompl_query(s, params, planner, seed, settings)).dump(); },
@@ -204,7 +241,7 @@ void print_threads(std::ostream& out, const nlohmann::json& rows) {
     const double wall = ob::number_or_nan(row.at("median_us")) / 1000.0;
     const double cpu = ob::number_or_nan(row.at("median_cpu_us")) / 1000.0;
     const double main_cpu = ob::number_or_nan(row.at("median_thread_cpu_us")) / 1000.0;
-    out << "  " << std::left << std::setw(18) << row.at("scenario").get<std::string>() << std::setw(16) << planner
+    out << "  " << std::left << std::setw(18) << row.at("scenario").get<std::string>() << std::setw(25) << planner
         << std::right << std::fixed << std::setprecision(2) << "median wall " << wall << " ms, CPU " << cpu
         << " ms (all threads), " << main_cpu << " ms (planning thread)\n";
   }
@@ -217,6 +254,16 @@ int run(const Options& opt) {
       for (const std::string& name : ob::ompl_planner_names()) ompl += ", " + name;
       std::cerr << "handplan-ompl-bench: --planners: expected names from " << hp::io::planner_names() << ompl
                 << "; got '" << p << "'\n";
+      return kExitBadInput;
+    }
+  }
+  std::string three_dir;
+  bool view_pending = !opt.view_run.empty();
+  if (view_pending) {
+    try {
+      three_dir = hp::view::find_three_dir(opt.three_dir);
+    } catch (const hp::view::ViewError& e) {
+      std::cerr << "handplan-ompl-bench: --view-run: " << e.what() << "\n";
       return kExitBadInput;
     }
   }
@@ -262,7 +309,9 @@ int run(const Options& opt) {
         const std::uint64_t seed = opt.seed + static_cast<std::uint64_t>(i);
         if (hp::io::known_planner(planner)) {
           int code = kExitOk;
-          pr.runs.push_back(run_handplan(s, planner, seed, &code));
+          pr.runs.push_back(run_handplan(s, planner, seed, &code, view_pending ? opt.view_run : "", three_dir,
+                                         checker_kind(opt.checker), opt.paths));
+          view_pending = false;
           if (code != kExitOk) return code;
         } else {
           pr.runs.push_back(run_ompl(s, planner, seed, opt));
@@ -296,6 +345,15 @@ int run(const Options& opt) {
     std::cerr << "handplan-ompl-bench: " << e.what() << "\n";
     return kExitBadInput;
   }
+  if (!opt.plot.empty()) {
+    try {
+      hp::io::write_bench_svg_file(rows, "handplan-ompl-bench: " + std::to_string(opt.runs) + " seeds per planner",
+                                   opt.plot);
+    } catch (const std::exception& e) {
+      std::cerr << "handplan-ompl-bench: --plot: " << e.what() << "\n";
+      return kExitBadInput;
+    }
+  }
   if (opt.json) {
     std::cout << rows.dump(2) << "\n";
   } else {
@@ -317,8 +375,16 @@ int main(int argc, char** argv) {
   app.add_flag("--json", opt.json, "Print the summary rows as one JSON array (handplan bench --json's keys)");
   app.add_option("--log", opt.log, "OMPL benchmark log (one per scenario: FILE-<scenario>.log when several)");
   app.add_option("--csv", opt.csv, "CSV of every run");
+  app.add_option("--paths", opt.paths, "A folder: every solved run's path as <scenario>-<planner>-<seed>.json, for handplan validate");
   app.add_option("--time-limit", opt.time_limit_s, "OMPL: seconds per query")->check(CLI::PositiveNumber);
   app.add_option("--planners", opt.planners, "Planners to run")->delimiter(',');
+  app.add_option("--checker", opt.checker,
+                 "The collision check of every run: batched (the SIMD batch check, the default) or reference")
+      ->check(CLI::IsMember({"batched", "reference"}));
+  app.add_option("--plot", opt.plot, "SVG plot of the summary table (median time with p95 whiskers, checks)");
+  app.add_option("--view-run", opt.view_run,
+                 "The viewer's page (handplan view) of the first run of the first of handplan's planners in --planners");
+  app.add_option("--three-dir", opt.three_dir, "The three npm package's folder for --view-run (as handplan view)");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -11,6 +11,8 @@
 #include "handplan/config/status.hpp"
 #include "handplan/geometry/collision_world.hpp"
 #include "handplan/geometry/robot_model.hpp"
+#include "handplan/planner/params.hpp"
+#include "handplan/planner/validity.hpp"
 
 namespace handplan {
 
@@ -21,10 +23,12 @@ class PlanningSpace {
   const RobotModel& robot() const noexcept { return *robot_; }
 
   int arm_dims() const noexcept { return robot_->arm_dofs; }
-  int hand_dims() const noexcept { return robot_->pmd.dims; }
+  // H glove coordinates; 0 for an arm-only robot (hand_dofs 0).
+  int hand_dims() const noexcept { return robot_->hand_dofs == 0 ? 0 : robot_->pmd.dims; }
   int dims() const noexcept { return arm_dims() + hand_dims(); }
 
-  // Planning coordinates -> joint values (rad, arm then 13 hand DOF). Returns
+  // Planning coordinates -> joint values (rad, arm then the 13 hand DOF if the
+  // robot has them). Returns
   // false (q still filled) when a hand DOF leaves its joint range.
   bool to_joints(const DofVector& x, DofVector& q) const noexcept;
   // The 13 hand DOF, normalized, for planning coordinates x.
@@ -64,10 +68,21 @@ class ConfigChecker {
  public:
   Status init(const RobotModel* robot, const Scene* scene) noexcept;
   Status set_scene(const Scene* scene) noexcept { return world_.set_scene(scene); }
+  // The check the next queries use (PlannerParams::checker).
+  void use(CheckerKind kind) noexcept { kind_ = kind; }
+  CheckerKind kind() const noexcept { return kind_; }
 
-  // hand_self_known: -1 compute, 0 known colliding, 1 known free.
+  // One configuration (the one-configuration check, whatever the kind: a
+  // batch of one costs more). hand_self_known: -1 compute, 0 known
+  // colliding, 1 known free.
   bool valid(const DofVector& x, Rejection* why = nullptr, Contact* contact = nullptr,
              int hand_self_known = -1) noexcept;
+  // n configurations (n > 0) in the order given, for an edge: with the
+  // batched check, kBatchLanes at a time, stopping after the first batch in
+  // which one is invalid (every configuration of the batches evaluated
+  // counts; first_invalid is the lowest invalid one found in that batch);
+  // with the reference check, one at a time up to the first invalid one.
+  BatchVerdict valid_batch(const DofVector* xs, int n) noexcept;
   // The hand alone (self-collision among hand shapes): arm-independent.
   bool hand_self_valid(const DofVector& x, Contact* contact = nullptr) noexcept;
 
@@ -79,8 +94,10 @@ class ConfigChecker {
  private:
   PlanningSpace space_;
   CollisionWorld world_;
+  CheckerKind kind_ = CheckerKind::Batched;
   FramePoses poses_;
   DofVector q_;
+  JointBatch batch_;
   std::int64_t checks_ = 0;
 };
 

@@ -344,13 +344,15 @@ Status PmdConnectPlanner<MaxNodes>::begin(const PlanRequest& request, PlanResult
   phase_ = Phase::Idle;
   req_ = request;
   const PlannerParams& p = req_.params;
-  if (check_full_space_params(p, MaxNodes) != Status::Ok || !(p.rrt_step > 0.0) || !std::isfinite(p.rrt_step) ||
+  if (check_full_space_params(p, MaxNodes, checker_.space().robot()) != Status::Ok || !(p.rrt_step > 0.0) || !std::isfinite(p.rrt_step) ||
       p.connect_stall <= 0 || p.max_dimension < 0 || !(p.connect_shortcut_gain >= 0.0) ||
       !std::isfinite(p.connect_shortcut_gain)) {
     return result.status = Status::InvalidArgument;
   }
   limit_ = full_space_node_limit(p, MaxNodes);
   if (limit_ < 2) return result.status = Status::InvalidArgument;
+  // The hand lives in the PMD subspaces: an arm-only robot has none.
+  if (checker_.space().hand_dims() == 0) return result.status = Status::InvalidArgument;
   size_ = {0, 0};
   for (auto& f : failures_) f.fill(0);
   longest_stall_.fill(0);
