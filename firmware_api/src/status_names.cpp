@@ -6,7 +6,7 @@ extern "C" const char* handplan_status_name(int status) {
   switch (status) {
     case HANDPLAN_OK: return "ok";
     case HANDPLAN_NO_PATH: return "no_path";
-    case HANDPLAN_ARM_PATH_BLOCKED: return "arm_path_blocked";
+    case HANDPLAN_ARM_TUBE_BLOCKED: return "arm_tube_blocked";
     case HANDPLAN_BUDGET_EXHAUSTED: return "budget_exhausted";
     case HANDPLAN_CANCELLED: return "cancelled";
     case HANDPLAN_IN_PROGRESS: return "in_progress";
@@ -42,6 +42,15 @@ extern "C" const char* handplan_status_name(int status) {
     default: break;
   }
   return "unknown_status";
+}
+
+extern "C" const char* handplan_planner_name(int planner) {
+  switch (planner) {
+    case HANDPLAN_PLANNER_PMD_CONNECT: return "pmd-connect";
+    case HANDPLAN_PLANNER_PMD: return "pmd";
+    default: break;
+  }
+  return "unknown_planner";
 }
 
 extern "C" const char* handplan_state_name(int state) {

@@ -92,7 +92,7 @@ class PlanLikeTheCli(Scratch):
         self.assertEqual(scenario.plan("pmd").seed, scenario.seed)
         self.assertEqual(scenario.plan("pmd", mode="paper").mode, "paper")
         unsmoothed = scenario.plan("pmd", seed=2, smoothing=False)
-        out = cli("plan", SCENARIO1, "--seed", "2", "--no-smoothing", "--json")
+        out = cli("plan", SCENARIO1, "--planner", "pmd", "--seed", "2", "--no-smoothing", "--json")
         self.assertEqual(without_time(json.loads(unsmoothed.result_json())), without_time(json.loads(out.stdout)))
 
 
@@ -120,7 +120,7 @@ class Errors(Scratch):
                 doc = self.scenario_doc()
                 edit(doc)
                 path = self.write(status + ".json", doc)
-                out = cli("plan", path, "--seed", "1")
+                out = cli("plan", path, "--planner", "pmd", "--seed", "1")
                 self.assertEqual(out.returncode, code)
                 scenario = handplan.load_scenario(path)
                 with self.assertRaises(error) as e:

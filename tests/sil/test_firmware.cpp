@@ -236,7 +236,12 @@ TEST_CASE("firmware: every injected fault ends in a controlled stop with its own
     opt.scenario = scenario_path("iros09-scenario1");
     SilRig rig(opt);
     FirmwareSession session;
-    start_firmware(rig);
+    // The injection schedule (400 cycles in, on the joint that moves most in
+    // the first segment, detection within the bounds above) is set on FIND
+    // PATH's path for this scene and seed, whose first segment is long.
+    handplan_config config = rig.config();
+    config.planner = HANDPLAN_PLANNER_PMD;
+    start_firmware(rig, &config);
     sim::FaultInjection f;
     f.kind = fc.kind;
     f.device = fc.device;
@@ -397,11 +402,17 @@ TEST_CASE("firmware: bad use of the API returns a status and never crashes") {
   c = good;
   c.capacities.max_roadmap_nodes = build.max_roadmap_nodes + 1;
   CHECK(handplan_init(&c) == HANDPLAN_ERR_CAPACITY_EXHAUSTED);
+  c = good;
+  c.planner = 7;  // no such planner
+  CHECK(handplan_init(&c) == HANDPLAN_ERR_INVALID_ARGUMENT);
   CHECK(handplan_tick() == HANDPLAN_ERR_NOT_INITIALIZED);  // none of those initialized it
 
+  // FIND PATH below: its j facts tell the scene that is planned in.
+  handplan_config pmd = good;
+  pmd.planner = HANDPLAN_PLANNER_PMD;
   FirmwareSession session;
-  REQUIRE(handplan_init(&good) == HANDPLAN_OK);
-  CHECK(handplan_init(&good) == HANDPLAN_ERR_BUSY);
+  REQUIRE(handplan_init(&pmd) == HANDPLAN_OK);
+  CHECK(handplan_init(&pmd) == HANDPLAN_ERR_BUSY);
   CHECK(handplan_tick() == HANDPLAN_OK);
   rig.step();
 
@@ -494,6 +505,41 @@ TEST_CASE("firmware: bad use of the API returns a status and never crashes") {
   CHECK(handplan_execute() == HANDPLAN_ERR_NO_PLAN);
 }
 
+TEST_CASE("firmware: the configuration's planner; FIND PATH reports a detour scene's blocked tube, PMD-Connect solves it") {
+  handplan_config defaults;
+  handplan_default_config(&defaults);
+  CHECK(defaults.planner == HANDPLAN_PLANNER_PMD_CONNECT);
+  CHECK(std::string(handplan_planner_name(HANDPLAN_PLANNER_PMD_CONNECT)) == "pmd-connect");
+  CHECK(std::string(handplan_planner_name(HANDPLAN_PLANNER_PMD)) == "pmd");
+  CHECK(std::string(handplan_planner_name(9)) == "unknown_planner");
+  handplan_shutdown();
+  for (int planner : {HANDPLAN_PLANNER_PMD, HANDPLAN_PLANNER_PMD_CONNECT}) {
+    CAPTURE(planner);
+    RigOptions opt;
+    opt.scenario = scenario_path("detour/detour-01");
+    SilRig rig(opt);  // fresh devices: shutdown leaves them shut down
+    FirmwareSession session;
+    handplan_config c = rig.config();
+    c.planner = planner;
+    start_firmware(rig, &c);
+    const handplan_status st = plan_in_loop(rig, 1);
+    handplan_plan_info plan;
+    REQUIRE(handplan_get_plan_info(&plan) == HANDPLAN_OK);
+    if (planner == HANDPLAN_PLANNER_PMD) {
+      CHECK(st == HANDPLAN_ARM_TUBE_BLOCKED);
+      CHECK(plan.solved == 0);
+      CHECK(plan.k_max > 0);
+      CHECK(plan.collision_checks == 2);  // proven before any sample
+    } else {
+      CHECK(st == HANDPLAN_OK);
+      CHECK(plan.solved == 1);
+      CHECK(plan.k_max == 0);
+      CHECK(plan.dimension >= 1);
+    }
+    handplan_shutdown();
+  }
+}
+
 TEST_CASE("firmware: a path whose start is not where the robot is is refused") {
   RigOptions opt;
   opt.scenario = scenario_path("iros09-scenario1");
@@ -517,7 +563,7 @@ TEST_CASE("firmware: a path whose start is not where the robot is is refused") {
 
 TEST_CASE("firmware: status and state names are distinct and cover every code") {
   std::set<std::string> names;
-  const int codes[] = {HANDPLAN_OK, HANDPLAN_NO_PATH, HANDPLAN_ARM_PATH_BLOCKED, HANDPLAN_BUDGET_EXHAUSTED,
+  const int codes[] = {HANDPLAN_OK, HANDPLAN_NO_PATH, HANDPLAN_ARM_TUBE_BLOCKED, HANDPLAN_BUDGET_EXHAUSTED,
                        HANDPLAN_CANCELLED, HANDPLAN_IN_PROGRESS, HANDPLAN_STOPPED, HANDPLAN_ERR_INVALID_ARGUMENT,
                        HANDPLAN_ERR_OUT_OF_RANGE, HANDPLAN_ERR_NOT_IN_PMD_MAP, HANDPLAN_ERR_START_IN_COLLISION,
                        HANDPLAN_ERR_GOAL_IN_COLLISION, HANDPLAN_ERR_CAPACITY_EXHAUSTED, HANDPLAN_ERR_NUMERICAL_FAILURE,

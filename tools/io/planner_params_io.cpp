@@ -111,6 +111,9 @@ void read_planner_block(JsonObject& p, PlannerParams& pp, bool* seed_given, cons
   pp.prm_radius = finite_above("prm_radius", pp.prm_radius, true, "a non-negative finite radius (0: k nearest only)");
   pp.prm_batch = static_cast<int>(p.integer_or("prm_batch", 1, kRoadmapNodes, pp.prm_batch));
   pp.rrt_step = finite_above("rrt_step", pp.rrt_step, false, "a positive finite step (normalized units)");
+  pp.connect_stall = static_cast<int>(p.integer_or("connect_stall", 1, kIntMax, pp.connect_stall));
+  pp.connect_shortcut_gain = finite_above("connect_shortcut_gain", pp.connect_shortcut_gain, true,
+                                          "a non-negative finite fraction of the path's length");
   p.reject_unknown_keys();
 }
 

@@ -1,6 +1,7 @@
 #include "result_io.hpp"
 
 #include "contact_text.hpp"
+#include "run_planner.hpp"
 
 namespace handplan::io {
 
@@ -37,7 +38,7 @@ nlohmann::json result_json(const ScenarioFile& s, const CollisionWorld& world, c
   out["seed"] = meta.seed;
   out["solved"] = r.solved;
   out["status"] = status_name(r.status);
-  out["dimension"] = (meta.planner == "pmd" && r.solved) ? nlohmann::json(r.dimension) : nlohmann::json(nullptr);
+  out["dimension"] = (reports_dimension(meta.planner) && r.solved) ? nlohmann::json(r.dimension) : nlohmann::json(nullptr);
   out["nodes"] = r.nodes;
   out["edges"] = r.edges;
   out["collision_checks"] = r.collision_checks;
@@ -79,9 +80,12 @@ nlohmann::json result_json(const ScenarioFile& s, const CollisionWorld& world, c
     std::vector<int> layers(r.nodes_per_layer.begin(), r.nodes_per_layer.begin() + r.k_max);
     out["diagnostics"]["nodes_per_layer"] = layers;
   }
-  if (r.status == Status::ArmPathBlocked) {
+  if (r.status == Status::ArmTubeBlocked) {
     out["diagnostics"]["blocked_layer"] = r.blocked_layer;
     out["diagnostics"]["blocked_by"] = contact_json(world, r.blocked_contact);
+    // Every arm configuration within rho of that layer collides through the
+    // rigid shape blocked_by.a, whatever the hand does (docs/PLANNER.md).
+    out["diagnostics"]["arm_must_leave_line"] = true;
   }
   return out;
 }

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "contact_text.hpp"
+#include "handplan/planner/pmd_connect.hpp"
 #include "handplan/planner/pmd_planner.hpp"
 #include "handplan/planner/prm_planner.hpp"
 #include "handplan/planner/rrt_connect.hpp"
@@ -90,24 +91,45 @@ std::string capacity_cause(const ScenarioFile& s, const PlanRun& run) {
 
 }  // namespace
 
-bool known_planner(const std::string& name) { return name == "pmd" || name == "prm" || name == "rrtc"; }
-const char* planner_names() { return "pmd, prm, rrtc"; }
+const std::vector<PlannerInfo>& planner_infos() {
+  static const std::vector<PlannerInfo> infos{
+      {"pmd", "the paper's FIND PATH (PMD-subspace roadmap, the arm on the start-goal line)", true},
+      {"pmd-connect", "RRT-Connect with the hand in the PMD subspace SC^j and the arm free", true},
+      {"prm", "full-space PRM baseline", false},
+      {"rrtc", "full-space RRT-Connect baseline", false},
+  };
+  return infos;
+}
 
-std::vector<std::string> planner_list() {
-  std::vector<std::string> out;
-  const std::string names = planner_names();
-  std::size_t pos = 0;
-  while (pos <= names.size()) {
-    std::size_t comma = names.find(',', pos);
-    if (comma == std::string::npos) comma = names.size();
-    std::string name = names.substr(pos, comma - pos);
-    name.erase(0, name.find_first_not_of(' '));
-    name.erase(name.find_last_not_of(' ') + 1);
-    if (!name.empty()) out.push_back(name);
-    pos = comma + 1;
+std::vector<std::string> planner_name_list() {
+  std::vector<std::string> names;
+  for (const PlannerInfo& p : planner_infos()) names.emplace_back(p.name);
+  return names;
+}
+
+bool known_planner(const std::string& name) {
+  for (const PlannerInfo& p : planner_infos()) {
+    if (name == p.name) return true;
   }
+  return false;
+}
+
+std::string planner_names() {
+  std::string out;
+  for (const PlannerInfo& p : planner_infos()) out += (out.empty() ? "" : ", ") + std::string(p.name);
   return out;
 }
+
+bool reports_dimension(const std::string& planner) {
+  for (const PlannerInfo& p : planner_infos()) {
+    if (planner == p.name) return p.reports_dimension;
+  }
+  return false;
+}
+
+const char* default_planner() { return "pmd-connect"; }
+
+std::vector<std::string> planner_list() { return planner_name_list(); }
 
 std::string planner_refusal(const ScenarioFile& s, const std::string& planner) {
   const bool pmd_based = planner.compare(0, 3, "pmd") == 0;
@@ -121,6 +143,7 @@ std::string planner_refusal(const ScenarioFile& s, const std::string& planner) {
 PlanRun& run_planner(const ScenarioFile& s, const std::string& planner, const PlannerParams& params) {
   if (planner == "prm") return run_one<PrmPlanner<>>(s, planner, params);
   if (planner == "rrtc") return run_one<RrtConnectPlanner<>>(s, planner, params);
+  if (planner == "pmd-connect") return run_one<PmdConnectPlanner<>>(s, planner, params);
   return run_one<PmdPlanner<>>(s, "pmd", params);
 }
 
@@ -144,9 +167,10 @@ std::string explain_status(const ScenarioFile& s, const PlanRun& run) {
     msg += ": " + capacity_cause(s, run);
   } else if (st == Status::InvalidArgument) {
     msg += ": a planner parameter outside what this planner accepts (docs/FORMATS.md, the planner block)";
-  } else if (st == Status::ArmPathBlocked && run.world != nullptr) {
-    msg += ": at arm layer " + std::to_string(run.result.blocked_layer) + ", " +
-           contact_text(*run.world, run.result.blocked_contact);
+  } else if (st == Status::ArmTubeBlocked && run.world != nullptr) {
+    msg += ": at arm layer " + std::to_string(run.result.blocked_layer) + " every arm configuration within rho of the"
+           " start-goal line collides (" + contact_text(*run.world, run.result.blocked_contact) +
+           ") whatever the hand does: the arm must leave the line (--planner pmd-connect)";
   }
   return msg;
 }

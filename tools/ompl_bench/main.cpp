@@ -1,7 +1,8 @@
 // handplan-ompl-bench SCENARIO... [--runs N] [--seed S] [--json] [--log FILE] [--csv FILE]
-//                    [--time-limit SECONDS] [--planners a,b,...] [--plot FILE.svg] [--view-run FILE.html]
-// handplan's planners (pmd, prm, rrtc: in this process, exactly as `handplan
-// bench` runs them) and OMPL's PRM, LazyPRM, RRTConnect and KPIECE1 (each
+//                    [--time-limit SECONDS] [--planners a,b,...] [--checker batched|reference]
+//                    [--plot FILE.svg] [--view-run FILE.html] [--paths DIR]
+// handplan's planners (pmd, pmd-connect, prm, rrtc: in this process, exactly
+// as `handplan bench` runs them) and OMPL's PRM, LazyPRM, RRTConnect and KPIECE1 (each
 // (planner, seed) in a child process of its own) on the same scenarios, seeds
 // and collision checker. Prints per (scenario, planner) the success rate,
 // median and p95 wall time, CPU time, collision checks, path length,
@@ -41,8 +42,12 @@ constexpr int kExitBadInput = 2;
 
 struct Options {
   std::vector<std::string> scenarios;
-  std::vector<std::string> planners{"pmd",          "prm",          "rrtc",           "ompl-prm",
-                                    "ompl-lazyprm", "ompl-rrtconnect", "ompl-rrtconnect-batched", "ompl-kpiece"};
+  // handplan's planners (run_planner.hpp), then OMPL's.
+  std::vector<std::string> planners = [] {
+    std::vector<std::string> all = hp::io::planner_name_list();
+    for (const std::string& p : ob::ompl_planner_names()) all.push_back(p);
+    return all;
+  }();
   std::string checker = "batched";  // planner.checker for every run (both kinds in one process: run twice)
   int runs = 20;
   std::uint64_t seed = 1;
@@ -157,7 +162,7 @@ ob::RunRecord run_handplan(const hp::io::ScenarioFile& s, const std::string& pla
   }
   if (!view_file.empty()) {
     const hp::view::RunInfo info{planner, "lazy", static_cast<long long>(seed),
-                                 planner == "pmd" ? run.result.dimension : -1, "", false, ""};
+                                 hp::io::reports_dimension(planner) ? run.result.dimension : -1, "", false, ""};
     try {
       hp::view::write_page(view_file, hp::view::view_data(hp::view::request_for_run(s, run.result, info)), three_dir);
     } catch (const std::runtime_error& e) {  // ViewError, or LoadError from the limits file
@@ -182,10 +187,11 @@ ob::RunRecord run_handplan(const hp::io::ScenarioFile& s, const std::string& pla
   }
   if (rec.solved) {
     rec.path_length = run.result.path_length;
-    if (planner == "pmd") rec.dimension = run.result.dimension;
+    if (hp::io::reports_dimension(planner)) rec.dimension = run.result.dimension;
     const hp::io::Naturalness n = hp::io::path_naturalness(*s.robot, run.result.path.data(), run.result.path.size());
     rec.naturalness_mean = n.mean;
     rec.naturalness_max = n.max;
+    rec.pmd_radius_mean = n.radius_mean;
   }
   return rec;
 }
@@ -244,8 +250,10 @@ void print_threads(std::ostream& out, const nlohmann::json& rows) {
 int run(const Options& opt) {
   for (const auto& p : opt.planners) {
     if (!hp::io::known_planner(p) && !ob::is_ompl_planner(p)) {
-      std::cerr << "handplan-ompl-bench: --planners: expected names from " << hp::io::planner_names()
-                << ", ompl-prm, ompl-lazyprm, ompl-rrtconnect, ompl-rrtconnect-batched, ompl-kpiece; got '" << p << "'\n";
+      std::string ompl;
+      for (const std::string& name : ob::ompl_planner_names()) ompl += ", " + name;
+      std::cerr << "handplan-ompl-bench: --planners: expected names from " << hp::io::planner_names() << ompl
+                << "; got '" << p << "'\n";
       return kExitBadInput;
     }
   }
@@ -285,6 +293,15 @@ int run(const Options& opt) {
 
     ob::ScenarioRuns sr;
     sr.scenario = stem(file);
+    {
+      const hp::PlanningSpace space(s.robot.get());
+      std::vector<hp::DofVector> line(2);
+      if (space.from_joints(s.start.q, line[0]) == hp::Status::Ok && space.from_joints(s.goal.q, line[1]) == hp::Status::Ok) {
+        const hp::io::Naturalness n = hp::io::path_naturalness(*s.robot, line);
+        sr.straight_naturalness_mean = n.mean;
+        sr.straight_pmd_radius_mean = n.radius_mean;
+      }
+    }
     for (const auto& planner : opt.planners) {
       ob::PlannerRuns pr;
       pr.planner = planner;

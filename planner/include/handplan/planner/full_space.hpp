@@ -97,6 +97,7 @@ inline Status node_limit_status(int limit, int capacity) noexcept {
 inline Status begin_full_space_run(ConfigChecker& checker, RejectionStats& rejections, Rng& rng,
                                    const PlanRequest& request, PlanResult& result, DofVector& x_start,
                                    DofVector& x_goal) noexcept {
+  checker.use(request.params.checker);
   checker.reset_counters();
   rejections.clear();
   rng.reseed(request.params.seed);

@@ -58,7 +58,14 @@ struct PlannerParams {
   // Full-space baselines (prm_planner.hpp, rrt_connect.hpp); FIND PATH ignores these.
   double prm_radius = 0.0;      // PRM: longest edge tried (normalized units); 0 = no limit, k nearest only
   int prm_batch = 50;           // PRM: nodes added between two searches
-  double rrt_step = 0.1;        // RRT-Connect: extension step (normalized units)
+  double rrt_step = 0.1;        // RRT-Connect and pmd-connect: extension step (normalized units)
+  // pmd-connect (pmd_connect.hpp): stage j ends after connect_stall * j * L /
+  // rrt_step iterations stalled by the hand since the trees last came closer
+  // (docs/PLANNER.md, "pmd-connect: raising j").
+  int connect_stall = 10;
+  // pmd-connect: a shortcut of the found path is checked only if it saves at
+  // least this fraction of the path's length (docs/PLANNER.md).
+  double connect_shortcut_gain = 0.03;
 };
 
 }  // namespace handplan
