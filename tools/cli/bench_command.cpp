@@ -87,9 +87,12 @@ int run_bench(BenchOptions opt) {
     }
   }
   nlohmann::json rows = nlohmann::json::array();
+  // The scenario column as wide as the longest name, and a space.
+  int name_width = 20;
+  for (const auto& file : opt.scenarios) name_width = std::max(name_width, static_cast<int>(stem(file).size()) + 1);
   bool any_capacity = false;  // some run filled a buffer: exit 3 after every row is printed
   if (!opt.json) {
-    std::cout << std::left << std::setw(20) << "scenario" << std::setw(12) << "planner" << std::setw(6) << "mode"
+    std::cout << std::left << std::setw(name_width) << "scenario" << std::setw(12) << "planner" << std::setw(6) << "mode"
               << std::right << std::setw(6) << "runs" << std::setw(8) << "success" << std::setw(12) << "median ms"
               << std::setw(12) << "p95 ms" << std::setw(8) << "nodes" << std::setw(10) << "checks" << std::setw(9)
               << "length" << std::setw(8) << "j" << "  paper\n";
@@ -215,7 +218,7 @@ int run_bench(BenchOptions opt) {
       any_capacity = any_capacity || t.capacity_runs > 0;
       rows.push_back(row);
       if (!opt.json) {
-        std::cout << std::left << std::setw(20) << stem(file) << std::setw(12) << t.planner << std::setw(6) << t.mode
+        std::cout << std::left << std::setw(name_width) << stem(file) << std::setw(12) << t.planner << std::setw(6) << t.mode
                   << std::right << std::setw(6) << opt.runs << std::setw(8) << std::fixed << std::setprecision(2) << rate
                   << std::setw(12) << std::setprecision(3) << quantile(t.times, 0.5) / 1000.0 << std::setw(12)
                   << quantile(t.times, 0.95) / 1000.0 << std::setw(8) << std::setprecision(0) << quantile(t.nodes, 0.5)
