@@ -275,7 +275,7 @@ TEST_CASE("bad queries get their own status") {
   PlanRequest req = request_for(s, 1, EdgeMode::Lazy);
 
   SUBCASE("NaN") {
-    req.start[0] = NAN;
+    req.start[0] = std::numeric_limits<double>::quiet_NaN();
     CHECK(planner->plan(req, *result) == Status::InvalidArgument);
   }
   SUBCASE("wrong size") {

@@ -2,6 +2,8 @@
 // PMD box, their ordering and the per-sample map.
 #include <doctest/doctest.h>
 
+#include <limits>
+
 #include <Eigen/LU>
 
 #include <cmath>
@@ -294,7 +296,7 @@ TEST_CASE("HAND MOTION rejects bad input and samples outside the joint ranges") 
   CHECK(hand_motion_point(hm, 3, vec({0.5, 0.5, 0.5}), e) == Status::InvalidArgument);
   CHECK(hand_motion_point(hm, 2, vec({0.5}), e) == Status::InvalidArgument);
   CHECK(hand_motion_point(hm, 1, vec({1.5}), e) == Status::InvalidArgument);
-  CHECK(hand_motion_point(hm, 1, vec({NAN}), e) == Status::InvalidArgument);
+  CHECK(hand_motion_point(hm, 1, vec({std::numeric_limits<double>::quiet_NaN()}), e) == Status::InvalidArgument);
   CHECK(prepare_hand_motion(m, vec({0.5}), vec({0.6, 0.55}), HandMotionOptions{}, hm) == Status::InvalidArgument);
   // λ_1 = 0.6 around 0.5 and a line mostly along ê_1 (p = (1, 0.3)): SC^2 reaches glove
   // coordinate 0 = -0.1 and 1.1, beyond DOF 0's range.

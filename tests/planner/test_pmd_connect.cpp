@@ -6,6 +6,8 @@
 // (--sweep-count, --sweep-seed).
 #include <doctest/doctest.h>
 
+#include <limits>
+
 #include <algorithm>
 #include <atomic>
 #include <cmath>
@@ -248,7 +250,7 @@ TEST_CASE("pmd-connect: limits, cancellation and bad input get their statuses") 
       if (which == 0) bad.params.connect_stall = 0;
       if (which == 1) bad.params.rrt_step = 0.0;
       if (which == 2) bad.params.max_dimension = -1;
-      if (which == 3) bad.params.edge_resolution = NAN;
+      if (which == 3) bad.params.edge_resolution = std::numeric_limits<double>::quiet_NaN();
       CAPTURE(which);
       CHECK(planner->plan(bad, *result) == Status::InvalidArgument);
     }
