@@ -36,7 +36,7 @@ for b in "${builds[@]}"; do
           cg="$tmp/cg.out"
           log=$(HANDPLAN_BENCH_ITERATIONS=128 valgrind --tool=callgrind --callgrind-out-file="$cg" \
                   "--toggle-collect=handplan::CollisionWorld::forward*" "--toggle-collect=$func" "$bin" \
-                  --benchmark_filter="^$f/$scene/$kind\$" --benchmark_format=json 2>/dev/null)
+                  --benchmark_filter="^$f/$scene/$kind(/|\$)" --benchmark_format=json 2>/dev/null)
           total=$(callgrind_annotate "$cg" 2>/dev/null | awk '/PROGRAM TOTALS/ {gsub(",", "", $1); print $1}')
           cpe=$(echo "$log" | python3 -c 'import json,sys; print(json.load(sys.stdin)["benchmarks"][0].get("configs_per_edge", 1.0))')
           echo "$isa,$f/$scene/$kind,$total,$cpe" >>"$tmp/instructions.csv"
@@ -48,6 +48,12 @@ done
 python3 - "$tmp" "$out" "$commit" "$machine" <<'EOF'
 import csv, glob, json, os, sys
 tmp, out, commit, machine = sys.argv[1:]
+def ns_per_config(b):
+    # raked: the counter (time per evaluated configuration); single: one configuration per iteration.
+    if 'ns_per_config' in b:
+        return b['ns_per_config'] * 1e9  # an inverted rate counter: seconds per configuration
+    scale = {'ns': 1.0, 'us': 1e3, 'ms': 1e6, 's': 1e9}[b.get('time_unit', 'ns')]
+    return b['real_time'] * scale
 rows = []
 for path in sorted(glob.glob(os.path.join(tmp, '*.json'))):
     isa = os.path.basename(path)[:-5]
@@ -62,8 +68,9 @@ for path in sorted(glob.glob(os.path.join(tmp, '*.json'))):
             kind = 'single/' + sub
         scene, _, state = rest.rpartition('/')
         ref = med.get('single/ref/' + scene + '/' + state)
-        rows.append(dict(isa=isa, check=kind, scene=scene, configs=state, ns_per_config=b['ns_per_config'],
-                         ratio_to_reference=ref['ns_per_config'] / b['ns_per_config'] if ref else float('nan'),
+        ns = ns_per_config(b)
+        rows.append(dict(isa=isa, check=kind, scene=scene, configs=state, ns_per_config=ns,
+                         ratio_to_reference=ns_per_config(ref) / ns if ref else float('nan'),
                          configs_per_edge=b.get('configs_per_edge', 1.0)))
 order = {'single/ref': 0, 'single/batched': 1, 'raked': 2}
 rows.sort(key=lambda r: (r['scene'], r['configs'], r['isa'], order.get(r['check'], 9)))
