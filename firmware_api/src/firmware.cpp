@@ -80,12 +80,19 @@ class Planner {
  private:
   static constexpr std::size_t kSize = sizeof(Pmd) > sizeof(Connect) ? sizeof(Pmd) : sizeof(Connect);
   static constexpr std::size_t kAlign = alignof(Pmd) > alignof(Connect) ? alignof(Pmd) : alignof(Connect);
-  Pmd* pmd() noexcept { return which_ == HANDPLAN_PLANNER_PMD ? std::launder(reinterpret_cast<Pmd*>(storage_)) : nullptr; }
-  const Pmd* pmd() const noexcept {
-    return which_ == HANDPLAN_PLANNER_PMD ? std::launder(reinterpret_cast<const Pmd*>(storage_)) : nullptr;
+  // Through void*: storage_ is aligned for both (alignas below), which a
+  // reinterpret_cast from unsigned char* cannot tell -Wcast-align on armhf.
+  Pmd* pmd() noexcept {
+    return which_ == HANDPLAN_PLANNER_PMD ? std::launder(static_cast<Pmd*>(static_cast<void*>(storage_))) : nullptr;
   }
-  Connect* connect() noexcept { return std::launder(reinterpret_cast<Connect*>(storage_)); }
-  const Connect* connect() const noexcept { return std::launder(reinterpret_cast<const Connect*>(storage_)); }
+  const Pmd* pmd() const noexcept {
+    return which_ == HANDPLAN_PLANNER_PMD ? std::launder(static_cast<const Pmd*>(static_cast<const void*>(storage_)))
+                                          : nullptr;
+  }
+  Connect* connect() noexcept { return std::launder(static_cast<Connect*>(static_cast<void*>(storage_))); }
+  const Connect* connect() const noexcept {
+    return std::launder(static_cast<const Connect*>(static_cast<const void*>(storage_)));
+  }
   void destroy() noexcept {
     if (which_ == HANDPLAN_PLANNER_PMD) pmd()->~Pmd();
     if (which_ == HANDPLAN_PLANNER_PMD_CONNECT) connect()->~Connect();
