@@ -365,7 +365,7 @@ bool CollisionWorld::scene_placed(Contact* contact) noexcept {
         // The bound capsule's box in the obstacle's frame against the obstacle's
         // box, before the sphere test below: on the paper's scenes it rejects
         // most pairs the world boxes leave (a bar across the world axes), the
-        // sphere test none of them (2.6 % fewer instructions per check).
+        // sphere test almost none of them.
         const Pose& op = obstacle.shape.local;
         const Vec3 a0 = op.R.transpose() * (bound_w0_[ia] - op.t) - obstacle_box_center_[static_cast<std::size_t>(o)];
         const Vec3 a1 = op.R.transpose() * (bound_w1_[ia] - op.t) - obstacle_box_center_[static_cast<std::size_t>(o)];
@@ -445,8 +445,8 @@ bool CollisionWorld::scene_free(const FramePoses& poses, Contact* contact) noexc
 
 bool CollisionWorld::poses_free(const FramePoses& poses, bool check_hand_self, Contact* contact, bool in_ranges) noexcept {
   place_shapes(poses);
-  // The scene first: it is the cheaper part (~10 k of ~30 k instructions on the
-  // paper's scenes) and the one that rejects most of the planner's trials. The
+  // The scene first: it is the cheaper part of a check (docs/PERFORMANCE.md)
+  // and the one that rejects most of the planner's trials. The
   // order changes no verdict, only which contact a colliding check reports
   // (docs/PLANNER.md, "Check order").
   return scene_placed(contact) && arm_self_placed(contact, in_ranges) &&

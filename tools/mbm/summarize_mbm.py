@@ -118,12 +118,36 @@ def summarize(out, sets):
     return rows
 
 
+def write_markdown(path, rows, note):
+    """The table docs/BENCHMARKS.md links to (docs/figures/mbm.md)."""
+    with open(path, "w") as f:
+        f.write(note + "\n\n| set | planner | problems | start/goal in collision | solved | valid at 1/1024 rad"
+                " | median us | p95 us | median checks |\n|---|---|---:|---:|---:|---:|---:|---:|---:|\n")
+        for r in rows:
+            f.write("| %s | %s | %d | %d | %d | %d | %.0f | %.0f | %.0f |\n" % (
+                r["set"], r["planner"], r["problems"], r["start_goal_colliding"], r["solved"], r["valid"],
+                r["median_us"], r["p95_us"], r["median_checks"]))
+
+
 def main():
-    out = sys.argv[1]
-    sets = sys.argv[2:]
+    # summarize_mbm.py OUT_DIR SET... [--markdown FILE --note TEXT]
+    args = sys.argv[1:]
+    markdown = note = None
+    if "--markdown" in args:
+        i = args.index("--markdown")
+        markdown = args[i + 1]
+        del args[i:i + 2]
+    if "--note" in args:
+        i = args.index("--note")
+        note = args[i + 1]
+        del args[i:i + 2]
+    out = args[0]
+    sets = args[1:]
     rows = summarize(out, sets)
     with open(os.path.join(out, "summary.json"), "w") as f:
         json.dump(rows, f, indent=1)
+    if markdown:
+        write_markdown(markdown, rows, note or "")
     print("%-24s %-27s %5s %5s %7s %6s %10s %10s %9s  %s" % ("set", "planner", "probs", "s/g x", "solved", "valid",
                                                          "median us", "p95 us", "checks", "VAMP median/p95 us"))
     for r in rows:

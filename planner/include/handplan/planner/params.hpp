@@ -39,9 +39,8 @@ struct PlannerParams {
   // remaining hands of S get no trials there (a trial's draw does not depend
   // on the hand of S). 0 = no limit, the paper's T trials for every hand of S.
   int layer_trial_budget = 100;
-  // The budget applies while j <= this; 0 = at every j. Default 1: at j = 1
-  // it halves scenario 2's checks and no committed scene lost a solution
-  // (30 seeds each); at every j it cost clutter-32-seed5 23 of 30.
+  // The budget applies while j <= this; 0 = at every j. Default 1: at higher
+  // j the budget costs solutions on the cluttered scenes (docs/PLANNER.md).
   int layer_trial_budget_dims = 1;
   std::uint64_t seed = 1;
   int max_nodes = 0;            // run-time roadmap cap; 0 = the compiled capacity
