@@ -124,9 +124,10 @@ def write_markdown(path, rows, note):
         f.write(note + "\n\n| set | planner | problems | start/goal in collision | solved | valid at 1/1024 rad"
                 " | median us | p95 us | median checks |\n|---|---|---:|---:|---:|---:|---:|---:|---:|\n")
         for r in rows:
-            f.write("| %s | %s | %d | %d | %d | %d | %.0f | %.0f | %.0f |\n" % (
+            cells = ["" if v != v else "%.0f" % v for v in (r["median_us"], r["p95_us"], r["median_checks"])]  # NaN: none
+            f.write("| %s | %s | %d | %d | %d | %d | %s |\n" % (
                 r["set"], r["planner"], r["problems"], r["start_goal_colliding"], r["solved"], r["valid"],
-                r["median_us"], r["p95_us"], r["median_checks"]))
+                " | ".join(cells)))
 
 
 def main():
