@@ -22,6 +22,15 @@ function(handplan_test_suite area)
   if(NOT _srcs)
     return()
   endif()
+  # doctest_discover_tests hands ctest each test case name through a CMake
+  # list, which splits a name at ';': the pieces then match no test case and
+  # pass without running anything. Such names are refused here.
+  foreach(_src IN LISTS _srcs)
+    file(STRINGS ${_src} _semicolon_names REGEX "TEST_CASE\\(\"[^\"]*;")
+    if(_semicolon_names)
+      message(FATAL_ERROR "${_src}: a TEST_CASE name contains ';', which splits it in ctest; use ',' instead")
+    endif()
+  endforeach()
   set(_t handplan_tests_${area})
   add_executable(${_t} ${_srcs})
   # Unity batches: every test file parses doctest, Eigen and the planner

@@ -4,33 +4,7 @@
 #include <cmath>
 
 #include "ccd_support.hpp"
-
-// Two doubles at a time for the hull support loop, where the target has them.
-#if defined(__SSE2__)
-#include <emmintrin.h>
-#define HANDPLAN_SUPPORT_SIMD 1
-namespace handplan::simd {
-using Pair = __m128d;
-inline Pair splat(double x) noexcept { return _mm_set1_pd(x); }
-inline Pair load(const double* p) noexcept { return _mm_loadu_pd(p); }
-inline Pair add(Pair a, Pair b) noexcept { return _mm_add_pd(a, b); }
-inline Pair mul(Pair a, Pair b) noexcept { return _mm_mul_pd(a, b); }
-inline Pair max(Pair a, Pair b) noexcept { return _mm_max_pd(a, b); }
-inline void store(double* p, Pair a) noexcept { _mm_storeu_pd(p, a); }
-}  // namespace handplan::simd
-#elif defined(__aarch64__) && defined(__ARM_NEON)
-#include <arm_neon.h>
-#define HANDPLAN_SUPPORT_SIMD 1
-namespace handplan::simd {
-using Pair = float64x2_t;
-inline Pair splat(double x) noexcept { return vdupq_n_f64(x); }
-inline Pair load(const double* p) noexcept { return vld1q_f64(p); }
-inline Pair add(Pair a, Pair b) noexcept { return vaddq_f64(a, b); }
-inline Pair mul(Pair a, Pair b) noexcept { return vmulq_f64(a, b); }
-inline Pair max(Pair a, Pair b) noexcept { return vmaxq_f64(a, b); }
-inline void store(double* p, Pair a) noexcept { vst1q_f64(p, a); }
-}  // namespace handplan::simd
-#endif
+#include "handplan/geometry/simd.hpp"
 
 namespace handplan {
 namespace {
@@ -281,20 +255,21 @@ double hull_max_dot(const Shape& shape, int n, double dx, double dy, double dz) 
   const double* z = shape.soa_z.data();
   double h = x[0] * dx + y[0] * dy + z[0] * dz;
   int i = 1;
-#if defined(HANDPLAN_SUPPORT_SIMD)
-  if (n >= 3) {
-    namespace v = simd;
-    const v::Pair ux = v::splat(dx), uy = v::splat(dy), uz = v::splat(dz);
-    v::Pair best = v::splat(h);
-    for (; i + 1 < n; i += 2) {
-      const v::Pair d = v::add(v::add(v::mul(v::load(x + i), ux), v::mul(v::load(y + i), uy)), v::mul(v::load(z + i), uz));
-      best = v::max(best, d);
+  // simd::kWidth vertices at a time where the target has lanes (a maximum does
+  // not depend on the order, and every dot product is the scalar loop's).
+  if constexpr (simd::kWidth > 1) {
+    constexpr int w = simd::kWidth;
+    if (n > w) {
+      const simd::Lanes ux = simd::splat(dx), uy = simd::splat(dy), uz = simd::splat(dz);
+      simd::Lanes best = simd::splat(h);
+      for (; i + w - 1 < n; i += w) {
+        best = simd::max(best, simd::load(x + i) * ux + simd::load(y + i) * uy + simd::load(z + i) * uz);
+      }
+      double lanes[w];
+      simd::store(lanes, best);
+      for (int l = 0; l < w; ++l) h = lanes[l] > h ? lanes[l] : h;
     }
-    double lanes[2];
-    v::store(lanes, best);
-    h = lanes[0] > lanes[1] ? lanes[0] : lanes[1];
   }
-#endif
   for (; i < n; ++i) {
     const double d = x[i] * dx + y[i] * dy + z[i] * dz;
     h = d > h ? d : h;

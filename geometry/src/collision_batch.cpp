@@ -165,6 +165,20 @@ V3 apply(const GroupPose& p, const Vec3& x) noexcept {
           ((p.r[6] * splat(x.x()) + p.r[7] * splat(x.y())) + p.r[8] * splat(x.z())) + p.t[2]};
 }
 
+// Marks the lanes in `hits` as colliding with `contact` and closes them; true
+// when the batch is decided (any collision is enough, or no lane is left open).
+bool record_hits(std::uint32_t hits, Contact contact, BatchMode mode, std::uint32_t& open, BatchResult& out) noexcept {
+  if (hits == 0) return false;
+  out.colliding |= hits;
+  open &= ~hits;
+  while (hits != 0) {
+    const int l = __builtin_ctz(hits);
+    hits &= hits - 1;
+    out.contact[static_cast<std::size_t>(l)] = contact;
+  }
+  return mode == BatchMode::AnyCollision || open == 0;
+}
+
 }  // namespace
 
 Status CollisionWorld::bind_batch() noexcept {
@@ -435,17 +449,8 @@ bool CollisionWorld::scene_lanes(int lanes, std::uint32_t& open, BatchMode mode,
       }
       if (candidates == 0) continue;
       stats.lane_narrow += static_cast<std::uint64_t>(__builtin_popcount(candidates));
-      std::uint32_t hits = narrow_lanes(a, o, true, candidates, &scene_hints_[ia * kMaxObstacles + io], mode);
-      if (hits != 0) {
-        out.colliding |= hits;
-        open &= ~hits;
-        while (hits != 0) {
-          const int l = __builtin_ctz(hits);
-          hits &= hits - 1;
-          out.contact[static_cast<std::size_t>(l)] = Contact{ContactKind::Scene, a, o};
-        }
-        if (mode == BatchMode::AnyCollision || open == 0) return true;
-      }
+      const std::uint32_t hits = narrow_lanes(a, o, true, candidates, &scene_hints_[ia * kMaxObstacles + io], mode);
+      if (record_hits(hits, Contact{ContactKind::Scene, a, o}, mode, open, out)) return true;
     }
   }
   return false;
@@ -485,17 +490,8 @@ bool CollisionWorld::self_lanes(const ShapePair* pairs, int count, AxisHint* hin
     }
     if (candidates == 0) continue;
     stats.lane_narrow += static_cast<std::uint64_t>(__builtin_popcount(candidates));
-    std::uint32_t hits = narrow_lanes(a, b, false, candidates, hints + i, mode);
-    if (hits != 0) {
-      out.colliding |= hits;
-      open &= ~hits;
-      while (hits != 0) {
-        const int l = __builtin_ctz(hits);
-        hits &= hits - 1;
-        out.contact[static_cast<std::size_t>(l)] = Contact{ContactKind::Self, a, b};
-      }
-      if (mode == BatchMode::AnyCollision || open == 0) return true;
-    }
+    const std::uint32_t hits = narrow_lanes(a, b, false, candidates, hints + i, mode);
+    if (record_hits(hits, Contact{ContactKind::Self, a, b}, mode, open, out)) return true;
   }
   return open == 0;
 }

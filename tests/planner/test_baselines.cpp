@@ -568,7 +568,7 @@ TEST_CASE("a cancelled query stops with Cancelled") {
   CHECK(c->collision_checks <= 2);
 }
 
-TEST_CASE("the same seed gives the same path bit for bit; another seed another path") {
+TEST_CASE("the same seed gives the same path bit for bit, another seed another path") {
   const auto scene = make_scene(SceneKind::Gap);
   auto prm = make_planner<Prm>(*scene);
   auto rrt = make_planner<Rrt>(*scene);

@@ -1,7 +1,8 @@
 // The batched check (CollisionWorld::batch_free) against the reference check
 // (config_free) on seeded sweeps of both robots: uniform in the joint ranges,
 // near contact (bisected to the boundary between a free and a colliding
-// configuration), and along the edges of real plans. A verdict may differ only
+// configuration), along straight edges from the start-goal line, and along
+// the edges of real plans (PMD-Connect's paths). A verdict may differ only
 // where the reference itself changes its verdict when the robot's paddings
 // move by 1e-9 m (the band around contact); such lanes are counted and
 // reported, any other difference fails. Each sweep case is 3,400
@@ -16,6 +17,7 @@
 
 #include "alloc_counter.hpp"
 #include "handplan/geometry/collision_world.hpp"
+#include "handplan/planner/pmd_connect.hpp"
 #include "handplan/planner/rng.hpp"
 #include "random_config.hpp"
 #include "scenario_io.hpp"
@@ -119,6 +121,35 @@ void near_contact(Worlds& w, const RobotModel& robot, const DofVector& a, const 
   }
 }
 
+// Points along the edges of real plans: PMD-Connect's paths for seeds
+// 1..plans, each segment cut into 128 points. The paths pass
+// close to the obstacles and the hand's own links, where verdicts are decided.
+std::vector<DofVector> plan_edge_points(const io::ScenarioFile& s, int plans) {
+  auto planner = std::make_unique<PmdConnectPlanner<>>();
+  auto result = std::make_unique<PlanResult>();
+  REQUIRE(planner->init(s.robot.get(), s.scene.get()) == Status::Ok);
+  PlanningSpace space;
+  space.bind(s.robot.get());
+  std::vector<DofVector> points;
+  for (int seed = 1; seed <= plans; ++seed) {
+    PlanRequest req;
+    req.start = s.start.q;
+    req.goal = s.goal.q;
+    req.params = s.params;
+    req.params.seed = static_cast<std::uint64_t>(seed) + test::sweep_seed(0);
+    if (planner->plan(req, *result) != Status::Ok) continue;
+    for (std::size_t i = 1; i < result->path.size(); ++i) {
+      for (int k = 0; k < 128; ++k) {
+        const DofVector x = result->path[i - 1] + (k / 128.0) * (result->path[i] - result->path[i - 1]);
+        DofVector q;
+        if (space.to_joints(x, q)) points.push_back(q);
+      }
+    }
+  }
+  REQUIRE_FALSE(points.empty());
+  return points;
+}
+
 void sweep(const char* name) {
   CAPTURE(std::string(name));
   const io::ScenarioFile s = scenario(name);
@@ -126,7 +157,9 @@ void sweep(const char* name) {
   const RobotModel& robot = *s.robot;
   Rng rng(test::sweep_seed(1) + 101);
   const int cases = test::sweep_count(300);
-  Tally uniform, near, edges;
+  Tally uniform, near, edges, plan_edges;
+  // A fourth class: the edges of real plans, one plan per 30 cases (at least one).
+  compare(w, plan_edge_points(s, cases / 30 > 0 ? cases / 30 : 1), plan_edges);
   for (int c = 0; c < cases; ++c) {
     std::vector<DofVector> qs;
     // A third uniform in the ranges.
@@ -156,8 +189,10 @@ void sweep(const char* name) {
     }
     compare(w, qs, edges);
   }
-  for (const auto* t : {&uniform, &near, &edges}) {
-    MESSAGE(std::string(name) << ": " << t->configs << " configurations, free " << t->free << ", colliding "
+  const char* labels[] = {"uniform", "near contact", "straight edges", "edges of plans"};
+  int label = 0;
+  for (const auto* t : {&uniform, &near, &edges, &plan_edges}) {
+    MESSAGE(std::string(name) << ", " << std::string(labels[label++]) << ": " << t->configs << " configurations, free " << t->free << ", colliding "
                               << t->colliding << ", verdicts in the band " << t->in_band
                               << ", first contacts in the band " << t->contact_in_band);
   }
@@ -165,6 +200,7 @@ void sweep(const char* name) {
   CHECK(near.free > 0);
   CHECK(near.colliding > 0);
   CHECK(edges.free > 0);
+  CHECK(plan_edges.free > 0);
 }
 
 TEST_CASE("the batched check agrees with the reference on sah_arm3 (paper scenario 1)") { sweep("iros09-scenario1"); }

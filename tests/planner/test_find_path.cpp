@@ -228,7 +228,7 @@ TEST_CASE("the lazy edge order changes the checks, not the plans") {
   }
 }
 
-TEST_CASE("the same seed gives the same path, bit for bit; step() equals plan()") {
+TEST_CASE("the same seed gives the same path, bit for bit, step() equals plan()") {
   const io::ScenarioFile s = io::load_scenario(scenario_path("iros09-scenario2"));
   auto a = std::make_unique<PmdPlanner<>>();
   auto b = std::make_unique<PmdPlanner<>>();

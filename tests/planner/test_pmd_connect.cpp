@@ -106,7 +106,7 @@ TEST_CASE("pmd-connect: the paper's scenes at j <= 2, every path valid and its h
   }
 }
 
-TEST_CASE("pmd-connect: tree nodes lie in the subspace of their stage; stages never fall along a tree") {
+TEST_CASE("pmd-connect: tree nodes lie in the subspace of their stage, stages never fall along a tree") {
   // narrow-slot with the smallest stall budget climbs to higher stages; every
   // node added at stage j < H has its hand in SC^j, and a node's stage is at
   // least its parent's (SC^j ⊂ SC^(j+1): the trees carry over).
@@ -157,7 +157,7 @@ TEST_CASE("pmd-connect: a stage ends only after its stall budget") {
   CHECK(planner->longest_stall(1) <= planner->stage_iterations(1));
 }
 
-TEST_CASE("pmd-connect: the same seed gives the same path; step() equals plan() and keeps to its budget") {
+TEST_CASE("pmd-connect: the same seed gives the same path, step() equals plan() and keeps to its budget") {
   for (const char* name : {"iros09-scenario2", "narrow-slot"}) {
     CAPTURE(name);
     const io::ScenarioFile s = io::load_scenario(scenario_path(name));
@@ -184,8 +184,9 @@ TEST_CASE("pmd-connect: the same seed gives the same path; step() equals plan() 
     }
     REQUIRE(st == Status::Ok);
     CHECK(steps > 5);
-    // Segment checks pause at the step's allowance: no step overruns it.
-    CHECK(most <= kBudget);
+    // Segment checks pause at the step's allowance: a step overruns it by less
+    // than one batch of the batched checker (validity.hpp, batch_lanes_of).
+    CHECK(most < kBudget + kBatchLanes);
     CHECK(same_path(*ra, *rb));
     CHECK(ra->collision_checks == rb->collision_checks);
     CHECK(ra->nodes == rb->nodes);
@@ -197,7 +198,7 @@ TEST_CASE("pmd-connect: the same seed gives the same path; step() equals plan() 
   }
 }
 
-TEST_CASE("pmd-connect: the straight segment first; a free one is the whole plan") {
+TEST_CASE("pmd-connect: the straight segment first, a free one is the whole plan") {
   const io::ScenarioFile s = io::load_scenario(scenario_path("iros09-scenario1"));
   auto empty = std::make_unique<Scene>();
   auto planner = std::make_unique<PmdConnectPlanner<>>();

@@ -54,7 +54,7 @@ int accepted_samples(ConfigChecker& checker, const io::ScenarioFile& s, const Do
 
 }  // namespace
 
-TEST_CASE("the arm-tube proof: a box around an arm link at a layer is proven, the checker agrees; a free line is not") {
+TEST_CASE("the arm-tube proof: a box around an arm link at a layer is proven, the checker agrees, a free line is not") {
   const io::ScenarioFile s = io::load_scenario(scenario_path("iros09-scenario1"));
   auto scene = std::make_unique<Scene>(*s.scene);
   auto checker = std::make_unique<ConfigChecker>();
@@ -98,11 +98,20 @@ TEST_CASE("the arm-tube proof: a box around an arm link at a layer is proven, th
       CHECK(rigid_shape(*s.robot, proof.shape));
       CHECK(accepted == 0);  // what is proven, no sample contradicts
     } else {
-      // A box smaller than the link's reach over the tube box proves nothing,
-      // and the samples find the configurations that pass it.
+      // A box smaller than the link's sweep over the tube box proves nothing:
+      // the proof needs the box to cover the link's whole interval bound.
+      // (Samples still hit it: it sits on the link's axis, which every
+      // configuration of the tube box passes.)
       CHECK_FALSE(proof.proven);
-      CHECK(accepted > 0);
     }
+  }
+  {
+    // Without the blocker the same samples pass: the zero above is the box's.
+    --scene->count;
+    REQUIRE(checker->set_scene(scene.get()) == Status::Ok);
+    Rng rng(11);
+    CHECK(accepted_samples(*checker, s, layers[mid], s.params.rho, 2000, rng) > 0);
+    ++scene->count;
   }
   // A convex obstacle covers nothing (no facets to test against): not proven.
   box.shape = Shape{};

@@ -505,7 +505,7 @@ TEST_CASE("firmware: bad use of the API returns a status and never crashes") {
   CHECK(handplan_execute() == HANDPLAN_ERR_NO_PLAN);
 }
 
-TEST_CASE("firmware: the configuration's planner; FIND PATH reports a detour scene's blocked tube, PMD-Connect solves it") {
+TEST_CASE("firmware: the configuration's planner, FIND PATH reports a detour scene's blocked tube, PMD-Connect solves it") {
   handplan_config defaults;
   handplan_default_config(&defaults);
   CHECK(defaults.planner == HANDPLAN_PLANNER_PMD_CONNECT);

@@ -501,7 +501,7 @@ TEST_CASE("a communication drop shorter than the timeout: no_reply, then ok, no 
   CHECK(m.drive_faults(Device::Arm) == 0);
 }
 
-TEST_CASE("recovery: recover, configure, activate; the e-stop blocks configure while pressed") {
+TEST_CASE("recovery: recover, configure, activate, the e-stop blocks configure while pressed") {
   for (int k = 0; k < sim::kFaultKindCount; ++k) {
     const FaultKind kind = static_cast<FaultKind>(k);
     if (kind == FaultKind::CorruptCommand) continue;  // no latched fault to recover from

@@ -100,7 +100,7 @@ TEST_CASE("servo: a step on every joint is tracked within its velocity, accelera
   }
 }
 
-TEST_CASE("servo: a jerk-limited trajectory is tracked closely; the Cartesian error stays far below the scene padding") {
+TEST_CASE("servo: a jerk-limited trajectory is tracked closely, the Cartesian error stays far below the scene padding") {
   auto rig = test::make_rig();
   sim::MockRobot& m = *rig.mock;
   const RobotModel& robot = *rig.robot;
@@ -254,7 +254,7 @@ TEST_CASE("latency: a state latency of N cycles returns the measurement of N cyc
   }
 }
 
-TEST_CASE("noise: seeded and deterministic, with the configured spread; off means the truth") {
+TEST_CASE("noise: seeded and deterministic, with the configured spread, off means the truth") {
   auto run = [](std::uint64_t seed, bool noise, std::vector<double>& pos, std::vector<double>& truth) {
     auto rig = test::make_rig([&](sim::MockConfig& c) {
       c.noise = noise;
@@ -305,7 +305,7 @@ TEST_CASE("noise: seeded and deterministic, with the configured spread; off mean
   CHECK(sd < 1.1 * sigma);
 }
 
-TEST_CASE("modes: impedance is softer than position; a disabled finger holds and reports off") {
+TEST_CASE("modes: impedance is softer than position, a disabled finger holds and reports off") {
   auto response = [](ControlMode mode, bool disable_index, double* index_move) {
     auto rig = test::make_rig();
     sim::MockRobot& m = *rig.mock;

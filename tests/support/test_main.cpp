@@ -1,6 +1,7 @@
 #define DOCTEST_CONFIG_IMPLEMENT
 #include <doctest/doctest.h>
 
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <string>
@@ -13,6 +14,34 @@
 namespace {
 int g_sweep_count = -1;
 long long g_sweep_seed = -1;
+
+// How many test cases passed the command line's filters: ctest runs one test
+// case per process by name, and a name that matches nothing must fail rather
+// than pass without running anything.
+unsigned g_cases_selected = 0;
+struct SelectionCounter : doctest::IReporter {
+  explicit SelectionCounter(const doctest::ContextOptions&) {}
+  void report_query(const doctest::QueryData&) override {}
+  void test_run_start() override {}
+  void test_run_end(const doctest::TestRunStats& stats) override { g_cases_selected = stats.numTestCasesPassingFilters; }
+  void test_case_start(const doctest::TestCaseData&) override {}
+  void test_case_reenter(const doctest::TestCaseData&) override {}
+  void test_case_end(const doctest::CurrentTestCaseStats&) override {}
+  void test_case_exception(const doctest::TestCaseException&) override {}
+  void subcase_start(const doctest::SubcaseSignature&) override {}
+  void subcase_end() override {}
+  void log_assert(const doctest::AssertData&) override {}
+  void log_message(const doctest::MessageData&) override {}
+  void test_case_skipped(const doctest::TestCaseData&) override {}
+};
+REGISTER_LISTENER("selection_counter", 1, SelectionCounter);
+
+bool names_test_case(const char* arg) {
+  for (const char* prefix : {"--test-case=", "-tc=", "--dt-test-case=", "--dt-tc="}) {
+    if (std::strncmp(arg, prefix, std::strlen(prefix)) == 0) return true;
+  }
+  return false;
+}
 
 bool take_option(const char* arg, const char* name, long long& out) {
   const std::size_t n = std::strlen(name);
@@ -53,8 +82,10 @@ std::string shared_dir() {
 int main(int argc, char** argv) {
   std::vector<char*> rest;
   rest.push_back(argv[0]);
+  bool filtered = false;
   for (int i = 1; i < argc; ++i) {
     long long v = 0;
+    filtered = filtered || names_test_case(argv[i]);
     if (take_option(argv[i], "--sweep-count", v)) {
       g_sweep_count = static_cast<int>(v);
     } else if (take_option(argv[i], "--sweep-seed", v)) {
@@ -65,7 +96,11 @@ int main(int argc, char** argv) {
   }
   doctest::Context context;
   context.applyCommandLine(static_cast<int>(rest.size()), rest.data());
-  const int result = context.run();
+  int result = context.run();
+  if (filtered && g_cases_selected == 0 && !context.shouldExit()) {
+    std::fprintf(stderr, "test_main: the --test-case filter matches no test case\n");
+    result = 1;
+  }
   if (result == 0) handplan::test::remove_scratch();
   return result;
 }

@@ -236,7 +236,7 @@ TEST_CASE("handplan plan: FIND PATH proves a detour scene's tube blocked (exit 1
   CHECK(run("validate " + scene + " " + out).exit_code == 0);
 }
 
-TEST_CASE("handplan plan and bench: the default planner is pmd-connect; --planner takes every registered name") {
+TEST_CASE("handplan plan and bench: the default planner is pmd-connect, --planner takes every registered name") {
   const Run r = run("plan " + scenario("iros09-scenario2") + " --json");
   REQUIRE(r.exit_code == 0);
   CHECK(nlohmann::json::parse(r.out)["planner"] == "pmd-connect");

@@ -232,7 +232,7 @@ TEST_CASE("sah_tx90 carries sah_arm3's hand: the same hand shapes, PMD model and
   CHECK(hand_t == hand_a - 1);
 }
 
-TEST_CASE("sah_tx90: the upright arm and the paper-like tasks' arms are free of self-collision; a folded wrist is not") {
+TEST_CASE("sah_tx90: the upright arm and the paper-like tasks' arms are free of self-collision, a folded wrist is not") {
   auto robot = load("sah_tx90");
   Scene empty;
   auto world = std::make_unique<CollisionWorld>();
