@@ -11,13 +11,6 @@ namespace {
 
 double clamp01(double x) noexcept { return x < 0.0 ? 0.0 : (x > 1.0 ? 1.0 : x); }
 
-double point_segment_dist_sq(const Vec3& x, const Vec3& p0, const Vec3& p1) noexcept {
-  const Vec3 d = p1 - p0;
-  const double len_sq = d.squaredNorm();
-  const double t = len_sq > 0.0 ? clamp01((x - p0).dot(d) / len_sq) : 0.0;
-  return (p0 + t * d - x).squaredNorm();
-}
-
 // Squared distance from a point (in the box frame) to a box.
 double point_box_dist_sq(const Vec3& q, const Vec3& half) noexcept {
   const Vec3 out = (q.cwiseAbs() - half).cwiseMax(0.0);
@@ -48,7 +41,7 @@ bool sphere_capsule(const PlacedShape& s, const PlacedShape& c) noexcept {
   Vec3 p0, p1;
   capsule_segment(c, p0, p1);
   const double reach = s.shape->radius + c.shape->radius + s.margin + c.margin;
-  return within(point_segment_dist_sq(s.pose.t, p0, p1), reach);
+  return within(point_segment_distance_sq(s.pose.t, p0, p1), reach);
 }
 
 bool capsule_capsule(const PlacedShape& a, const PlacedShape& b) noexcept {
@@ -174,9 +167,9 @@ double segment_segment_distance_sq(const Vec3& p0, const Vec3& p1, const Vec3& q
   // distance to the other segment. Taking the smallest of these candidates
   // (each the distance of two real points on the segments) stays exact for
   // parallel and zero-length segments, where the critical point is undefined.
-  double best = point_segment_dist_sq(p0, q0, q1);
-  const double cand[3] = {point_segment_dist_sq(p1, q0, q1), point_segment_dist_sq(q0, p0, p1),
-                          point_segment_dist_sq(q1, p0, p1)};
+  double best = point_segment_distance_sq(p0, q0, q1);
+  const double cand[3] = {point_segment_distance_sq(p1, q0, q1), point_segment_distance_sq(q0, p0, p1),
+                          point_segment_distance_sq(q1, p0, p1)};
   for (double c : cand) best = c < best ? c : best;
 
   const Vec3 d1 = p1 - p0;

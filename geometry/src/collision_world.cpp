@@ -7,15 +7,6 @@
 namespace handplan {
 namespace {
 
-// Squared distance from point x to segment [p0, p1].
-double point_segment_distance_sq(const Vec3& x, const Vec3& p0, const Vec3& p1) noexcept {
-  const Vec3 d = p1 - p0;
-  const double len_sq = d.squaredNorm();
-  double t = len_sq > 0.0 ? (x - p0).dot(d) / len_sq : 0.0;
-  t = t < 0.0 ? 0.0 : (t > 1.0 ? 1.0 : t);
-  return (p0 + t * d - x).squaredNorm();
-}
-
 // FNV-1a over everything the pair lists and their proof depend on.
 struct Fnv {
   std::uint64_t h = 1469598103934665603ULL;
@@ -416,12 +407,7 @@ void CollisionWorld::forward(const DofVector& q, FramePoses& out) const noexcept
       local = frame_local_pose(f, q[f.dof]);
     } else {
       const double theta = f.theta + f.sign * f.ratio * q[f.dof];
-      const double ct = std::cos(theta), st = std::sin(theta);
-      Pose dh;
-      dh.R << ct, -st, 0.0,
-              st * c.ca, ct * c.ca, -c.sa,
-              st * c.sa, ct * c.sa, c.ca;
-      dh.t = Vec3(f.a, -c.sa * f.d, c.ca * f.d);
+      const Pose dh = modified_dh(c.ca, c.sa, std::cos(theta), std::sin(theta), f.a, f.d);
       local = c.pre_identity ? dh : f.pre * dh;
     }
     out.world[static_cast<std::size_t>(i)] = f.parent < 0 ? local : out.world[static_cast<std::size_t>(f.parent)] * local;

@@ -25,16 +25,8 @@ Pose frame_local_pose(const FrameModel& f, double q) noexcept {
     }
     return f.origin * motion;
   }
-  // Modified DH (Craig): RotX(alpha) TransX(a) RotZ(theta) TransZ(d).
   const double theta = joint_position(f, q);
-  const double ca = std::cos(f.alpha), sa = std::sin(f.alpha);
-  const double ct = std::cos(theta), st = std::sin(theta);
-  Pose dh;
-  dh.R << ct, -st, 0.0,
-          st * ca, ct * ca, -sa,
-          st * sa, ct * sa, ca;
-  dh.t = Vec3(f.a, -sa * f.d, ca * f.d);
-  return f.pre * dh;
+  return f.pre * modified_dh(std::cos(f.alpha), std::sin(f.alpha), std::cos(theta), std::sin(theta), f.a, f.d);
 }
 
 void forward_kinematics_from(const RobotModel& robot, const DofVector& q, int first_changed,

@@ -87,12 +87,21 @@ bool pair_needs_ccd(ShapeType a, ShapeType b) noexcept;
 // (docs/COLLISION.md). False for u = 0, null shapes and empty hulls.
 bool separated_along(const PlacedShape& a, const PlacedShape& b, const Vec3& u, double band = 1e-6) noexcept;
 // Its support height: max over the inflated shape of x.u, u a unit world
-// direction (for a hull: the largest vertex dot product, read two vertices at
-// a time from the finalized coordinate arrays, else from `vertices`; the
-// same value either way).
+// direction (for a hull: the largest vertex dot product, read simd::kWidth
+// vertices at a time from the finalized coordinate arrays, else from
+// `vertices`; the same value either way).
 double support_height(const PlacedShape& s, const Vec3& u) noexcept;
 
 // Squared distance between segments [p0,p1] and [q0,q1] (closed form).
 double segment_segment_distance_sq(const Vec3& p0, const Vec3& p1, const Vec3& q0, const Vec3& q1) noexcept;
+
+// Squared distance from point x to segment [p0, p1] (a degenerate segment: to p0).
+inline double point_segment_distance_sq(const Vec3& x, const Vec3& p0, const Vec3& p1) noexcept {
+  const Vec3 d = p1 - p0;
+  const double len_sq = d.squaredNorm();
+  double t = len_sq > 0.0 ? (x - p0).dot(d) / len_sq : 0.0;
+  t = t < 0.0 ? 0.0 : (t > 1.0 ? 1.0 : t);
+  return (p0 + t * d - x).squaredNorm();
+}
 
 }  // namespace handplan

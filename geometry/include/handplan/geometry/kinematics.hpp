@@ -14,6 +14,17 @@ struct FramePoses {
   int count = 0;
 };
 
+// Modified DH (Craig): RotX(alpha) TransX(a) RotZ(theta) TransZ(d), from the
+// cosines and sines of alpha and theta.
+inline Pose modified_dh(double ca, double sa, double ct, double st, double a, double d) noexcept {
+  Pose dh;
+  dh.R << ct, -st, 0.0,
+          st * ca, ct * ca, -sa,
+          st * sa, ct * sa, ca;
+  dh.t = Vec3(a, -sa * d, ca * d);
+  return dh;
+}
+
 // The pose of frame `f` in its parent for joint value q (rad) of its DOF.
 Pose frame_local_pose(const FrameModel& f, double q) noexcept;
 
