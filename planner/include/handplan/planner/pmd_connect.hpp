@@ -57,6 +57,7 @@
 #include "handplan/planner/planning_space.hpp"
 #include "handplan/planner/query.hpp"
 #include "handplan/planner/rng.hpp"
+#include "handplan/planner/tree_pair.hpp"
 #include "handplan/planner/smoothing.hpp"
 
 namespace handplan {
@@ -102,9 +103,9 @@ class PmdConnectPlanner {
   // The trees of the last query (tree 0 from the start, tree 1 from the goal):
   // node i's configuration, its parent's index in the same tree (-1: root)
   // and the stage j it was added at (0: a root).
-  int tree_size(int tree) const noexcept { return size_[at(tree)]; }
-  const DofVector& tree_node(int tree, int i) const noexcept { return q_[slot(tree, i)]; }
-  int tree_parent(int tree, int i) const noexcept { return parent_[slot(tree, i)]; }
+  int tree_size(int tree) const noexcept { return trees_.size(tree); }
+  const DofVector& tree_node(int tree, int i) const noexcept { return trees_.node(tree, i); }
+  int tree_parent(int tree, int i) const noexcept { return trees_.parent(tree, i); }
   int tree_stage(int tree, int i) const noexcept { return stage_[slot(tree, i)]; }
   // Trapped extensions of stage j (1..H) by cause, over the last query.
   std::int64_t failures(int j, FailureCause cause) const noexcept {
@@ -134,10 +135,8 @@ class PmdConnectPlanner {
   };
 
   static constexpr std::size_t at(int i) noexcept { return static_cast<std::size_t>(i); }
-  static constexpr std::size_t slot(int tree, int i) noexcept {
-    return static_cast<std::size_t>(tree == 0 ? i : MaxNodes - 1 - i);
-  }
-  int node_count() const noexcept { return size_[0] + size_[1]; }
+  static constexpr std::size_t slot(int tree, int i) noexcept { return TreePair<MaxNodes>::slot(tree, i); }
+  int node_count() const noexcept { return trees_.total(); }
   bool cancelled() const noexcept { return req_.cancel != nullptr && req_.cancel->load(std::memory_order_relaxed); }
   bool over_total_budget() const noexcept {
     return req_.params.max_checks > 0 && checker_.checks() >= req_.params.max_checks;
@@ -145,7 +144,7 @@ class PmdConnectPlanner {
   DimensionReport& report(PlanResult& result) noexcept { return result.per_dim[static_cast<std::size_t>(j_ - 1)]; }
 
   void mark_hand_shapes() noexcept;
-  int nearest(int tree, const DofVector& q) const noexcept;
+  int nearest(int tree, const DofVector& q) const noexcept { return trees_.nearest(tree, q); }
   void sample(DofVector& x) noexcept;
   void begin_extension(int tree, int from, bool connecting) noexcept;
   Outcome extension_unit(PlanResult& result, std::int64_t left, Status* stop) noexcept;
@@ -163,10 +162,8 @@ class PmdConnectPlanner {
   Rng rng_;
   RejectionStats rejections_;
   std::array<bool, kMaxRobotShapes> hand_shape_{};  // moved by some hand DOF
-  std::array<DofVector, MaxNodes> q_{};
-  std::array<std::int32_t, MaxNodes> parent_{};
+  TreePair<MaxNodes> trees_;
   std::array<std::int8_t, MaxNodes> stage_{};
-  std::array<int, 2> size_{};
   std::array<std::array<std::int64_t, kFailureCauses>, kMaxPmdDims> failures_{};
   std::array<std::int64_t, kMaxPmdDims> longest_stall_{}, stage_iterations_{};
   double best_gap_ = 0.0;            // the closest a CONNECT has ended to its target
@@ -205,20 +202,6 @@ void PmdConnectPlanner<MaxNodes>::mark_hand_shapes() noexcept {
     }
     hand_shape_[at(s)] = moved_by_hand;
   }
-}
-
-template <int MaxNodes>
-int PmdConnectPlanner<MaxNodes>::nearest(int tree, const DofVector& q) const noexcept {
-  int best = 0;
-  double best_sq = std::numeric_limits<double>::infinity();
-  for (int i = 0; i < size_[at(tree)]; ++i) {
-    const double d = (q_[slot(tree, i)] - q).squaredNorm();
-    if (d < best_sq) {
-      best_sq = d;
-      best = i;
-    }
-  }
-  return best;
 }
 
 // The arm uniform in [0,1]^a; the hand from SC^j (j < top, or top < H) or the glove cube (j = H).
@@ -289,8 +272,8 @@ template <int MaxNodes>
 typename PmdConnectPlanner<MaxNodes>::Outcome PmdConnectPlanner<MaxNodes>::extension_unit(
     PlanResult& result, std::int64_t left, Status* stop) noexcept {
   const int tree = ext_.tree;
-  const DofVector& q_from = q_[slot(tree, ext_.from)];
-  const DofVector& target = ext_.connecting ? q_[slot(1 - tree, new_a_)] : target_;
+  const DofVector& q_from = trees_.node(tree, ext_.from);
+  const DofVector& target = ext_.connecting ? trees_.node(1 - tree, new_a_) : target_;
   if (!ext_.end_checked) {
     const DofVector delta = target - q_from;
     const double d = delta.norm();
@@ -328,9 +311,7 @@ typename PmdConnectPlanner<MaxNodes>::Outcome PmdConnectPlanner<MaxNodes>::exten
     note_failure(FailureCause::Segment);
     return Outcome::Trapped;
   }
-  const int i = size_[at(tree)]++;
-  q_[slot(tree, i)] = ext_.x;
-  parent_[slot(tree, i)] = ext_.from;
+  const int i = trees_.add(tree, ext_.x, ext_.from);
   stage_[slot(tree, i)] = static_cast<std::int8_t>(j_);
   ext_.from = i;  // the node that ends there
   report(result).nodes_added += 1;
@@ -353,7 +334,7 @@ Status PmdConnectPlanner<MaxNodes>::begin(const PlanRequest& request, PlanResult
   if (limit_ < 2) return result.status = Status::InvalidArgument;
   // The hand lives in the PMD subspaces: an arm-only robot has none.
   if (checker_.space().hand_dims() == 0) return result.status = Status::InvalidArgument;
-  size_ = {0, 0};
+  trees_.clear();
   for (auto& f : failures_) f.fill(0);
   longest_stall_.fill(0);
   stage_iterations_.fill(0);
@@ -371,13 +352,9 @@ Status PmdConnectPlanner<MaxNodes>::begin(const PlanRequest& request, PlanResult
   j_ = 1;
   result.dims_tried = 1;
   result.per_dim[0].j = 1;
-  q_[slot(0, 0)] = x_start_;
-  parent_[slot(0, 0)] = -1;
+  trees_.reset(x_start_, x_goal_);
   stage_[slot(0, 0)] = 0;
-  q_[slot(1, 0)] = x_goal_;
-  parent_[slot(1, 0)] = -1;
   stage_[slot(1, 0)] = 0;
-  size_ = {1, 1};
   iteration_ = 0;
   best_gap_ = (x_goal_ - x_start_).norm();
   steps_ = std::fmax(1.0, best_gap_ / p.rrt_step);
@@ -465,7 +442,7 @@ Status PmdConnectPlanner<MaxNodes>::extend_unit(PlanResult& result, std::int64_t
     // CONNECT: the other tree extends toward the new node until it gets there or is trapped.
     new_a_ = ext_.from;
     const int b = 1 - a_;
-    begin_extension(b, nearest(b, q_[slot(a_, new_a_)]), true);
+    begin_extension(b, nearest(b, trees_.node(a_, new_a_)), true);
     return Status::Ok;
   }
   if (out == Outcome::Advanced) {
@@ -473,7 +450,7 @@ Status PmdConnectPlanner<MaxNodes>::extend_unit(PlanResult& result, std::int64_t
     return Status::Ok;
   }
   if (out == Outcome::Trapped) {
-    const double gap = (q_[slot(ext_.tree, ext_.from)] - q_[slot(a_, new_a_)]).norm();
+    const double gap = (trees_.node(ext_.tree, ext_.from) - trees_.node(a_, new_a_)).norm();
     if (gap < best_gap_ * (1.0 - kConnectGapShrink)) {
       best_gap_ = gap;
       stalled_ = 0;
@@ -487,15 +464,8 @@ Status PmdConnectPlanner<MaxNodes>::extend_unit(PlanResult& result, std::int64_t
   // Reached: the trees meet.
   meet_[at(a_)] = new_a_;
   meet_[at(1 - a_)] = ext_.from;
-  std::size_t from_start = 0;
-  std::size_t to_goal = 0;
-  for (int i = meet_[0]; i >= 0; i = parent_[slot(0, i)]) ++from_start;
-  for (int i = parent_[slot(1, meet_[1])]; i >= 0; i = parent_[slot(1, i)]) ++to_goal;
-  if (!result.path.resize(from_start + to_goal)) return Status::CapacityExhausted;  // longer than kPathCapacity
-  std::size_t w = from_start;
-  for (int i = meet_[0]; i >= 0; i = parent_[slot(0, i)]) result.path[--w] = q_[slot(0, i)];
-  w = from_start;
-  for (int i = parent_[slot(1, meet_[1])]; i >= 0; i = parent_[slot(1, i)]) result.path[w++] = q_[slot(1, i)];
+  // start .. meet_[0] along tree 0, then tree 1 to the goal.
+  if (!trees_.write_path(meet_[0], meet_[1], result.path)) return Status::CapacityExhausted;  // longer than kPathCapacity
   result.solved = true;
   result.dimension = j_;
   report(result).start_goal_connected = true;

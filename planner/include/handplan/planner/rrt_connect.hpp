@@ -35,6 +35,7 @@
 #include "handplan/planner/planning_space.hpp"
 #include "handplan/planner/query.hpp"
 #include "handplan/planner/rng.hpp"
+#include "handplan/planner/tree_pair.hpp"
 
 namespace handplan {
 
@@ -55,20 +56,17 @@ class RrtConnectPlanner {
 
   // The trees of the last query (tree 0 from the start, tree 1 from the goal):
   // node i's configuration and its parent's index in the same tree (-1: root).
-  int tree_size(int tree) const noexcept { return size_[at(tree)]; }
-  const DofVector& tree_node(int tree, int i) const noexcept { return q_[slot(tree, i)]; }
-  int tree_parent(int tree, int i) const noexcept { return parent_[slot(tree, i)]; }
+  int tree_size(int tree) const noexcept { return trees_.size(tree); }
+  const DofVector& tree_node(int tree, int i) const noexcept { return trees_.node(tree, i); }
+  int tree_parent(int tree, int i) const noexcept { return trees_.parent(tree, i); }
 
  private:
   enum class Extend : std::uint8_t { Trapped, Advanced, Reached, Full };
   using Local = LocalPlanner<CheckerValidity>;
 
   static constexpr std::size_t at(int i) noexcept { return static_cast<std::size_t>(i); }
-  static constexpr std::size_t slot(int tree, int i) noexcept {
-    return static_cast<std::size_t>(tree == 0 ? i : MaxNodes - 1 - i);
-  }
-  int node_count() const noexcept { return size_[0] + size_[1]; }
-  int nearest(int tree, const DofVector& q) const noexcept;
+  int node_count() const noexcept { return trees_.total(); }
+  int nearest(int tree, const DofVector& q) const noexcept { return trees_.nearest(tree, q); }
   // One EXTEND of `tree` from its node `from` toward `target`. *added: the
   // node that ends there (Advanced, Reached). *stop: Cancelled or
   // BudgetExhausted when polling stopped it (then Trapped).
@@ -78,32 +76,16 @@ class RrtConnectPlanner {
   ConfigChecker checker_;
   Rng rng_;
   RejectionStats rejections_;
-  std::array<DofVector, MaxNodes> q_{};
-  std::array<std::int32_t, MaxNodes> parent_{};
-  std::array<int, 2> size_{};
+  TreePair<MaxNodes> trees_;
 };
 
 // ---- implementation ---------------------------------------------------------------
 
 template <int MaxNodes>
-int RrtConnectPlanner<MaxNodes>::nearest(int tree, const DofVector& q) const noexcept {
-  int best = 0;
-  double best_sq = std::numeric_limits<double>::infinity();
-  for (int i = 0; i < size_[at(tree)]; ++i) {
-    const double d = (q_[slot(tree, i)] - q).squaredNorm();
-    if (d < best_sq) {
-      best_sq = d;
-      best = i;
-    }
-  }
-  return best;
-}
-
-template <int MaxNodes>
 typename RrtConnectPlanner<MaxNodes>::Extend RrtConnectPlanner<MaxNodes>::extend(
     int tree, int from, const DofVector& target, const PlanRequest& request, int limit, Local& local,
     DimensionReport& rep, int* added, Status* stop) noexcept {
-  const DofVector& q_from = q_[slot(tree, from)];
+  const DofVector& q_from = trees_.node(tree, from);
   const DofVector delta = target - q_from;
   const double d = delta.norm();
   if (d == 0.0) {  // already there
@@ -119,10 +101,7 @@ typename RrtConnectPlanner<MaxNodes>::Extend RrtConnectPlanner<MaxNodes>::extend
   const DofVector x = reaches ? target : DofVector(q_from + (step / d) * delta);
   if (!check_counted(checker_, x, rep, rejections_)) return Extend::Trapped;
   if (!local.check_segment(q_from, x, false)) return Extend::Trapped;
-  const int i = size_[at(tree)]++;
-  q_[slot(tree, i)] = x;
-  parent_[slot(tree, i)] = from;
-  *added = i;
+  *added = trees_.add(tree, x, from);
   return reaches ? Extend::Reached : Extend::Advanced;
 }
 
@@ -135,17 +114,13 @@ Status RrtConnectPlanner<MaxNodes>::plan(const PlanRequest& request, PlanResult&
   }
   const int limit = full_space_node_limit(p, MaxNodes);
   if (limit < 2) return result.status = Status::InvalidArgument;
-  size_ = {0, 0};
+  trees_.clear();
   DofVector x_start, x_goal;
   Status st = begin_full_space_run(checker_, rejections_, rng_, request, result, x_start, x_goal);
   if (st != Status::Ok) return result.status = st;
   DimensionReport& rep = result.per_dim[0];
   Local local(CheckerValidity{&checker_}, p.edge_resolution);
-  q_[slot(0, 0)] = x_start;
-  parent_[slot(0, 0)] = -1;
-  q_[slot(1, 0)] = x_goal;
-  parent_[slot(1, 0)] = -1;
-  size_ = {1, 1};
+  trees_.reset(x_start, x_goal);
 
   const int dims = checker_.space().dims();
   const std::int64_t max_iterations = static_cast<std::int64_t>(p.max_trials) * limit;
@@ -167,7 +142,7 @@ Status RrtConnectPlanner<MaxNodes>::plan(const PlanRequest& request, PlanResult&
     if (st != Status::Ok || ea == Extend::Trapped) continue;
     // CONNECT: the other tree extends toward the new node until it gets there or is trapped.
     const int b = 1 - a;
-    const DofVector& target = q_[slot(a, new_a)];
+    const DofVector& target = trees_.node(a, new_a);
     int from = nearest(b, target);  // afterwards the node just added is always the nearest
     for (;;) {
       int new_b = -1;
@@ -194,15 +169,7 @@ Status RrtConnectPlanner<MaxNodes>::plan(const PlanRequest& request, PlanResult&
   if (found) {
     // start .. meet[0] from tree 0, then tree 1 from meet[1]'s parent to the
     // goal (meet[1] has meet[0]'s configuration).
-    std::size_t from_start = 0;
-    std::size_t to_goal = 0;
-    for (int i = meet[0]; i >= 0; i = parent_[slot(0, i)]) ++from_start;
-    for (int i = parent_[slot(1, meet[1])]; i >= 0; i = parent_[slot(1, i)]) ++to_goal;
-    if (result.path.resize(from_start + to_goal)) {
-      std::size_t w = from_start;
-      for (int i = meet[0]; i >= 0; i = parent_[slot(0, i)]) result.path[--w] = q_[slot(0, i)];
-      w = from_start;
-      for (int i = parent_[slot(1, meet[1])]; i >= 0; i = parent_[slot(1, i)]) result.path[w++] = q_[slot(1, i)];
+    if (trees_.write_path(meet[0], meet[1], result.path)) {
       result.solved = true;
       finish_path(checker_, p, rng_, result);
     } else {
