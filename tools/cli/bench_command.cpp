@@ -158,7 +158,7 @@ int run_bench(BenchOptions opt) {
       for (Tally& t : tallies) {
         PlannerParams params = s.params;
         params.seed = static_cast<std::uint64_t>(seed);
-        params.mode = t.mode == "paper" ? EdgeMode::Paper : EdgeMode::Lazy;
+        io::parse_edge_mode(t.mode, params.mode);  // CLI11 checked the name
         const io::PlanRun& run = io::run_planner(s, t.planner, params);
         if (run.result.status == Status::CapacityExhausted) {
           // A full roadmap is this seed's failure, not the benchmark's: the row

@@ -10,6 +10,7 @@
 #include "output_file.hpp"
 #include "range_options.hpp"
 #include "result_io.hpp"
+#include "planner_params_io.hpp"
 #include "run_planner.hpp"
 
 namespace handplan::cli {
@@ -76,11 +77,11 @@ int run_plan(const PlanOptions& opt) {
     return kExitBadInput;
   }
   PlannerParams params = s.params;
-  if (!opt.mode.empty()) params.mode = opt.mode == "paper" ? EdgeMode::Paper : EdgeMode::Lazy;
+  if (!opt.mode.empty()) io::parse_edge_mode(opt.mode, params.mode);  // CLI11 checked the name
   if (opt.seed_given) params.seed = static_cast<std::uint64_t>(opt.seed);
   if (opt.no_smoothing) params.smoothing = false;
   io::PlanRun& run = io::run_planner(s, opt.planner, params);
-  io::ResultMeta meta{opt.planner, params.mode == EdgeMode::Paper ? "paper" : "lazy", params.seed, run.time_us};
+  io::ResultMeta meta{opt.planner, io::edge_mode_name(params.mode), params.seed, run.time_us};
   const int code = exit_for(run.result.status);
   if (is_error(run.result.status)) {
     std::cerr << "handplan plan: " << s.path << ": " << io::explain_status(s, run) << "\n";

@@ -29,6 +29,15 @@ inline constexpr std::int64_t kMaxTrials = 1'000'000;
 // attempts, not max_checks, bound such draws; 10^5 is 20,000 times the default.
 inline constexpr std::int64_t kMaxSmoothingAttempts = 100'000;
 
+// The edge modes' names in every format and option ("paper", "lazy").
+inline const char* edge_mode_name(EdgeMode mode) { return mode == EdgeMode::Paper ? "paper" : "lazy"; }
+// False for a name that is neither.
+inline bool parse_edge_mode(const std::string& name, EdgeMode& mode) {
+  if (name != "paper" && name != "lazy") return false;
+  mode = name == "paper" ? EdgeMode::Paper : EdgeMode::Lazy;
+  return true;
+}
+
 // Reads the keys present in `block` onto `params`; absent keys keep their
 // values. `seed` is accepted only when seed_given is not null (a seed belongs
 // to a query, not to a robot); *seed_given is set when it was read.

@@ -15,6 +15,7 @@
 #include "contact_text.hpp"
 #include "handplan/planner/planning_space.hpp"
 #include "result_io.hpp"
+#include "planner_params_io.hpp"
 #include "run_planner.hpp"
 #include "scenario_io.hpp"
 #include "validate_path.hpp"
@@ -171,8 +172,7 @@ class Scenario {
     }
     if (!mode.is_none()) {
       const std::string m = mode.cast<std::string>();
-      if (m != "paper" && m != "lazy") raise(PyExc_ValueError, "mode: expected 'paper' or 'lazy', got '" + m + "'");
-      params.mode = m == "paper" ? handplan::EdgeMode::Paper : handplan::EdgeMode::Lazy;
+      if (!io::parse_edge_mode(m, params.mode)) raise(PyExc_ValueError, "mode: expected 'paper' or 'lazy', got '" + m + "'");
     }
     if (!smoothing.is_none()) params.smoothing = smoothing.cast<bool>();
     io::PlanRun& run = io::run_planner(*s_, planner, params);
@@ -181,7 +181,7 @@ class Scenario {
       raise(st == Status::CapacityExhausted ? g_capacity_error : g_planner_error,
             s_->path + ": " + io::explain_status(*s_, run));
     }
-    const io::ResultMeta meta{planner, params.mode == handplan::EdgeMode::Paper ? "paper" : "lazy", params.seed,
+    const io::ResultMeta meta{planner, io::edge_mode_name(params.mode), params.seed,
                               run.time_us};
     const nlohmann::json doc = io::result_json(*s_, *run.world, run.result, meta);
     Plan p;

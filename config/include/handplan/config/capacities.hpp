@@ -41,6 +41,8 @@ inline constexpr int kConnectNodes = 8192;
 inline constexpr int kRoadmapEdges = 32768;   // roadmap edges (8 per node on average)
 inline constexpr int kPathCapacity = 512;     // waypoints (or node ids) of one path
 inline constexpr int kNearestCapacity = 32;   // neighbours one k-nearest query returns
+inline constexpr int kMaxLayers = 256;        // FIND PATH: arm configurations θ_k along the line (k_max)
+inline constexpr int kMaxHandSet = 256;       // FIND PATH: hand configurations in S (N = n_per_dim * j)
 
 // ---- batched checks -------------------------------------------------------------
 // Configurations one batched check evaluates together (a multiple of every

@@ -12,9 +12,6 @@
 
 namespace handplan {
 
-inline constexpr int kMaxLayers = 256;    // arm configurations θ_k along the line (k_max)
-inline constexpr int kMaxHandSet = 256;   // hand configurations in S (N = n_per_dim * j)
-
 // Diagnostics of one dimension j of FIND PATH (or of a whole baseline run).
 struct DimensionReport {
   int j = 0;
