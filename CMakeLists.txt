@@ -18,6 +18,14 @@ endif()
 option(HANDPLAN_BUILD_TESTS "Build the doctest suites" ${_hp_hosted_default})
 option(HANDPLAN_BUILD_TOOLS "Build the host tools (CLI, fitting tools, benchmarks)" ${_hp_hosted_default})
 option(HANDPLAN_BUILD_BENCHMARKS "Build Google Benchmark micro-benchmarks" ${_hp_host_default})
+# The microcontroller capacity profile (config/include/handplan/config/
+# capacities.hpp, docs/FIRMWARE.md "The MCU profile"): on by default in a
+# bare-metal build, off on the host, whose plans need the larger capacities.
+set(_hp_mcu_default OFF)
+if(HANDPLAN_BARE_METAL)
+  set(_hp_mcu_default ON)
+endif()
+option(HANDPLAN_MCU_PROFILE "Smaller compile-time capacities sized for a microcontroller (512 KiB of RAM)" ${_hp_mcu_default})
 option(HANDPLAN_WERROR "Treat warnings in project code as errors" OFF)
 option(HANDPLAN_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
 # The libFuzzer targets (tests/fuzz/, docs/FUZZING.md) need clang; the same

@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <new>
 
+#include "handplan/config/capacities.hpp"
 #include "handplan/firmware_bindings.hpp"
 #include "handplan/handplan_firmware.h"
 #include "handplan/handplan_status.h"
@@ -18,29 +19,14 @@
 #include "handplan/planner/pmd_planner.hpp"
 #include "handplan/planner/trajectory.hpp"
 
-// Build-time capacities (an image for a small target sets them lower).
-#ifndef HANDPLAN_FW_ROADMAP_NODES
-#define HANDPLAN_FW_ROADMAP_NODES 4096
-#endif
-#ifndef HANDPLAN_FW_ROADMAP_EDGES
-#define HANDPLAN_FW_ROADMAP_EDGES 32768
-#endif
-#ifndef HANDPLAN_FW_PATH_WAYPOINTS
-#define HANDPLAN_FW_PATH_WAYPOINTS 512
-#endif
-// PMD-Connect's tree nodes: twice FIND PATH's roadmap nodes fit in its memory
-// (181 B per tree node against 201 B per roadmap node plus 8 edges of 32 B).
-#ifndef HANDPLAN_FW_CONNECT_NODES
-#define HANDPLAN_FW_CONNECT_NODES (2 * HANDPLAN_FW_ROADMAP_NODES)
-#endif
-
 namespace handplan::firmware {
 namespace {
 
-constexpr int kNodes = HANDPLAN_FW_ROADMAP_NODES;
-constexpr int kEdges = HANDPLAN_FW_ROADMAP_EDGES;
-constexpr int kWaypoints = HANDPLAN_FW_PATH_WAYPOINTS;
-constexpr int kConnectNodesFw = HANDPLAN_FW_CONNECT_NODES;
+// The context's capacities (config/include/handplan/config/capacities.hpp).
+constexpr int kNodes = kFirmwareRoadmapNodes;
+constexpr int kEdges = kFirmwareRoadmapEdges;
+constexpr int kWaypoints = kFirmwarePathWaypoints;
+constexpr int kConnectNodesFw = kFirmwareConnectNodes;
 static_assert(kWaypoints >= 2 && kWaypoints <= kPathCapacity, "a path holds at most kPathCapacity waypoints");
 
 // The configuration's planner, constructed in place at init in one slot the

@@ -3,6 +3,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <new>
 
 #include "handplan/geometry/collision_world.hpp"
 #include "handplan/geometry/kinematics.hpp"
@@ -27,13 +28,28 @@ void segment_box(const IvPose& p, const Vec3& p0, const Vec3& p1, Iv out[3]) noe
   }
 }
 
+// The proof's working set (two frame chains and the branch-and-bound stack,
+// ~39 KB at the host's capacities) lives in static storage, not on the
+// stack, so that the init-time frame stays small on a microcontroller; raw
+// bytes, constructed afresh by each proof (no static constructor, nothing in
+// .data). capsules_may_meet is therefore not reentrant: robots are
+// initialized from one thread (docs/FIRMWARE.md, "Thread model").
+constexpr int kStack = 64;
+struct ProofScratch {
+  Chain ca, cb;
+  std::array<Box, kStack> stack{};
+};
+alignas(ProofScratch) unsigned char g_scratch_bytes[sizeof(ProofScratch)];
+
 }  // namespace
 
 bool capsules_may_meet(const RobotModel& robot, int a, int b, double pad, int max_boxes) noexcept {
   const RobotShape& sa = robot.shapes[static_cast<std::size_t>(a)];
   const RobotShape& sb = robot.shapes[static_cast<std::size_t>(b)];
   const int top = common_ancestor(robot, sa.frame, sb.frame);
-  Chain ca, cb;
+  ProofScratch& scratch = *new (g_scratch_bytes) ProofScratch();
+  Chain& ca = scratch.ca;
+  Chain& cb = scratch.cb;
   if (!chain_below(robot, sa.frame, top, ca) || !chain_below(robot, sb.frame, top, cb)) return true;
 
   // The DOFs that move either shape relative to the common ancestor.
@@ -78,8 +94,7 @@ bool capsules_may_meet(const RobotModel& robot, int a, int b, double pad, int ma
     if (meet_at(q)) return true;
   }
 
-  constexpr int kStack = 64;
-  std::array<Box, kStack> stack{};
+  std::array<Box, kStack>& stack = scratch.stack;
   int depth = 0;
   stack[static_cast<std::size_t>(depth++)] = root;
   int evaluated = 0;

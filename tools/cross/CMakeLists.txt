@@ -36,7 +36,7 @@ add_custom_command(
 add_library(handplan_firmware_host STATIC
   "${_hp_gen_dir}/embedded_scenario.cpp"
   "${_hp_board}/decimal.cpp" "${_hp_board}/json_writer.cpp" "${_hp_board}/plan_json.cpp"
-  "${_hp_board}/image_app.cpp")
+  "${_hp_board}/image_app.cpp" "${_hp_board}/mock_devices.cpp")
 target_include_directories(handplan_firmware_host PUBLIC "${_hp_gen_dir}" "${_hp_board}")
 target_link_libraries(handplan_firmware_host PUBLIC handplan::firmware_api handplan::sim handplan::planner)
 target_compile_definitions(handplan_firmware_host PUBLIC

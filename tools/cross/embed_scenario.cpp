@@ -7,6 +7,7 @@
 // hexadecimal literal, so the target starts from the same bits). The image
 // then needs no JSON, no file system and no heap. Never edit the output: the
 // firmware build regenerates it from config/ whenever a JSON file changes.
+#include <algorithm>
 #include <CLI/CLI.hpp>
 
 #include <cmath>
@@ -166,6 +167,28 @@ void write_source(std::ostream& o, const std::string& ns, const std::string& fro
       << "const double kMaxJerk[] = " << list(lim->jerk, lim->dof_count) << ";\n\n";
     limits = "kMaxVelocity, kMaxAcceleration, kMaxJerk";
   }
+  // The image may be built with smaller capacities than this generator
+  // (HANDPLAN_MCU_PROFILE): the robot and the scene must fit the image's.
+  int max_vertices = 0;
+  for (int i = 0; i < r.shape_count; ++i) {
+    max_vertices = std::max(max_vertices, r.shapes[static_cast<std::size_t>(i)].shape.vertex_count);
+  }
+  for (int i = 0; i < sc.count; ++i) {
+    max_vertices = std::max(max_vertices, sc.obstacles[static_cast<std::size_t>(i)].shape.vertex_count);
+  }
+  const auto fits = [&o](const char* capacity, int need, const char* what) {
+    o << "static_assert(" << capacity << " >= " << need << ", \"" << what << " (" << need
+      << ") exceed the image's " << capacity << " (config/include/handplan/config/capacities.hpp)\");\n";
+  };
+  fits("kMaxArmJoints", r.arm_dofs, "the robot's arm joints");
+  fits("kMaxDofs", r.dof_count, "the robot's DOFs");
+  fits("kMaxFrames", r.frame_count, "the robot's frames");
+  fits("kMaxRobotShapes", r.shape_count, "the robot's shapes");
+  fits("kMaxAllowedPairs", r.allowed_count, "the robot's allowed pairs");
+  fits("kMaxHullVertices", max_vertices, "the hull vertices of a shape");
+  fits("kMaxObstacles", sc.count, "the scene's obstacles");
+  o << "\n";
+
   o << "}  // namespace\n\n"
     << "const ScenarioInfo kScenario = {" << str(s.name) << ", " << str(r.name.c_str()) << ", " << str(s.angle_unit)
     << ", " << lit(f) << ", " << r.arm_dofs << ", kStartArm, kStartHand, kGoalArm, kGoalHand, " << limits

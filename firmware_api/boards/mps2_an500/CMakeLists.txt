@@ -12,15 +12,9 @@ include(ExternalProject)
 
 set(HANDPLAN_FIRMWARE_SCENARIO "${PROJECT_SOURCE_DIR}/config/scenarios/iros09-scenario1.json" CACHE FILEPATH
     "Scenario compiled into the firmware image")
-set(HANDPLAN_FIRMWARE_NODES 1024 CACHE STRING "Roadmap node capacity of the firmware image")
-set(HANDPLAN_FIRMWARE_EDGES 8192 CACHE STRING "Roadmap edge capacity of the firmware image")
-set(HANDPLAN_FIRMWARE_WAYPOINTS 128 CACHE STRING "Path capacity (waypoints) of the firmware image")
 set(HANDPLAN_FIRMWARE_STEP_BUDGET 20 CACHE STRING "Collision checks per handplan_plan_step in the image")
-# The firmware API's static context is sized at build time (firmware.cpp).
-target_compile_definitions(firmware_api PRIVATE
-  HANDPLAN_FW_ROADMAP_NODES=${HANDPLAN_FIRMWARE_NODES}
-  HANDPLAN_FW_ROADMAP_EDGES=${HANDPLAN_FIRMWARE_EDGES}
-  HANDPLAN_FW_PATH_WAYPOINTS=${HANDPLAN_FIRMWARE_WAYPOINTS})
+# The firmware API's static context is sized by the capacity profile
+# (HANDPLAN_MCU_PROFILE, config/include/handplan/config/capacities.hpp).
 set(HANDPLAN_EMBED_SCENARIO "" CACHE FILEPATH
     "A host build of handplan_embed_scenario (empty: build one with the host compiler)")
 set(HANDPLAN_HOST_TOOLS_JOBS 1 CACHE STRING "Parallel jobs of the nested host build of the generator")
@@ -94,10 +88,10 @@ endfunction()
 
 # The planner image: scenario 1 through the C firmware API on the mock devices.
 handplan_board_image(handplan_mps2_an500
-  decimal.cpp json_writer.cpp plan_json.cpp image_app.cpp main.cpp "${_hp_gen_dir}/embedded_scenario.cpp")
+  decimal.cpp json_writer.cpp plan_json.cpp image_app.cpp mock_devices.cpp main.cpp
+  "${_hp_gen_dir}/embedded_scenario.cpp")
 target_include_directories(handplan_mps2_an500 PRIVATE "${_hp_gen_dir}")
 target_compile_definitions(handplan_mps2_an500 PRIVATE
-  HANDPLAN_IMAGE_PATH_WAYPOINTS=${HANDPLAN_FIRMWARE_WAYPOINTS}
   HANDPLAN_IMAGE_STEP_BUDGET=${HANDPLAN_FIRMWARE_STEP_BUDGET})
 target_link_libraries(handplan_mps2_an500 PRIVATE handplan::firmware_api handplan::sim handplan::planner)
 

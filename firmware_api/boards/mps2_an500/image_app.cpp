@@ -4,7 +4,7 @@
 
 #include "embedded_scenario.hpp"
 #include "handplan/firmware_bindings.hpp"
-#include "handplan/sim/mock_robot.hpp"
+#include "image_devices.hpp"
 #include "plan_json.hpp"
 
 namespace handplan::board {
@@ -19,8 +19,7 @@ struct InPlace {
 };
 
 InPlace<handplan_robot> g_robot;
-InPlace<Scene> g_scene;
-InPlace<sim::MockRobot> g_mock;
+InPlace<Scene> g_scene;  // the embedded scene (the firmware API copies it)
 InPlace<PlanRequest> g_request;
 const PlanRequest* g_req = nullptr;  // the embedded query, once made
 handplan_hal g_hal;
@@ -71,15 +70,12 @@ ImageRun plan_embedded(std::int64_t step_budget, TickSource ticks) noexcept {
   run.params_match = params_match_api(req.params);
   if (info.max_velocity == nullptr) return fail(run, "limits (the robot has no limits file)", HANDPLAN_ERR_INVALID_ARGUMENT);
 
-  // The mock devices start at the query's start posture.
-  sim::MockConfig mc;
-  if (sim::default_mock_config(robot.model, &mc) != Status::Ok) {
-    return fail(run, "sim::default_mock_config", HANDPLAN_ERR_INVALID_ARGUMENT);
-  }
-  sim::MockRobot& mock = g_mock.make();
-  const Status mst = mock.init(mc, &robot.model, &scene, req.start.data(), robot.model.dof_count);
-  if (mst != Status::Ok) return fail(run, "sim::MockRobot::init", static_cast<handplan_status>(static_cast<int>(mst)));
-  g_hal.devices = mock.robot_hal();
+  // The devices (the SIL mock, or a board's) start at the query's start posture.
+  double period = 0.0;
+  const char* failed = nullptr;
+  const Status dst = make_devices(robot.model, scene, req.start.data(), robot.model.dof_count, &g_hal.devices,
+                                  &period, &failed);
+  if (dst != Status::Ok) return fail(run, failed, static_cast<handplan_status>(static_cast<int>(dst)));
 
   handplan_config config;
   handplan_default_config(&config);
@@ -88,7 +84,7 @@ ImageRun plan_embedded(std::int64_t step_budget, TickSource ticks) noexcept {
   config.hal = &g_hal;
   config.arm_dofs = robot.model.arm_dofs;
   config.hand_dofs = kHandDofs;
-  config.period = mc.period;
+  config.period = period;
   config.max_velocity = info.max_velocity;
   config.max_acceleration = info.max_acceleration;
   config.max_jerk = info.max_jerk;

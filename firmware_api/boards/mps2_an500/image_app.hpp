@@ -8,17 +8,14 @@
 
 #include <cstdint>
 
+#include "handplan/config/capacities.hpp"
 #include "handplan/handplan_firmware.h"
 #include "json_writer.hpp"
 
 namespace handplan::board {
 
-// The longest path the image copies out (the board's CMakeLists sets it, and
-// firmware.cpp's HANDPLAN_FW_PATH_WAYPOINTS, from HANDPLAN_FIRMWARE_WAYPOINTS).
-#ifndef HANDPLAN_IMAGE_PATH_WAYPOINTS
-#define HANDPLAN_IMAGE_PATH_WAYPOINTS 128
-#endif
-inline constexpr int kImagePathWaypoints = HANDPLAN_IMAGE_PATH_WAYPOINTS;
+// The longest path the image copies out: as long as the firmware API's.
+inline constexpr int kImagePathWaypoints = kFirmwarePathWaypoints;
 
 using TickSource = std::uint64_t (*)();
 

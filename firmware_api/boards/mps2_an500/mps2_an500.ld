@@ -76,6 +76,19 @@ SECTIONS
   } > RAM AT > CODE
   __data_load = LOADADDR(.data);
 
+  /* The software-in-the-loop mock devices (sim/) and the scene they sense,
+   * apart from the firmware's own RAM: a board with real drivers has none of
+   * it (HANDPLAN_SIL_MOCK_SECTION in image_app.cpp). Listed before .bss so
+   * that .bss's *(.bss.*) does not take it; zeroed like .bss. */
+  .bss.sil_mock (NOLOAD) :
+  {
+    . = ALIGN(8);
+    __sil_mock_start = .;
+    *(.bss.sil_mock)
+    . = ALIGN(8);
+    __sil_mock_end = .;
+  } > RAM
+
   .bss (NOLOAD) :
   {
     . = ALIGN(8);

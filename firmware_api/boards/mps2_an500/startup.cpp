@@ -14,6 +14,8 @@ extern std::uint32_t __data_start[];
 extern std::uint32_t __data_end[];
 extern std::uint32_t __bss_start[];
 extern std::uint32_t __bss_end[];
+extern std::uint32_t __sil_mock_start[];
+extern std::uint32_t __sil_mock_end[];
 extern std::uint32_t __stack_limit[];
 using InitFunction = void (*)();
 extern InitFunction __preinit_array_start[];
@@ -76,6 +78,7 @@ extern "C" [[noreturn]] void handplan_reset_handler() {
 
   for (std::uint32_t *src = __data_load, *dst = __data_start; dst < __data_end;) *dst++ = *src++;
   for (std::uint32_t* p = __bss_start; p < __bss_end; ++p) *p = 0;
+  for (std::uint32_t* p = __sil_mock_start; p < __sil_mock_end; ++p) *p = 0;
 
   // Paint the stack below this frame (minus a margin for the calls still to come).
   std::uint32_t* sp = nullptr;
