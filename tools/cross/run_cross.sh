@@ -9,10 +9,12 @@
 #             doctest suites, run them all under qemu-aarch64 (ctest)
 #   armhf     the same with arm-linux-gnueabihf.cmake under qemu-arm
 #   firmware  libccd for the Cortex-M7 from Debian's source package (double
-#             precision, tools/cross/build_libccd_cm7.sh), the mps2-an500 image
-#             (cortex-m7.cmake; its configure runs the no-heap link check), a
-#             run on qemu-system-arm -machine mps2-an500 -icount shift=0, the
-#             host's `handplan validate` on the path it printed, a value-by-value
+#             precision, tools/cross/build_libccd_cm7.sh), the mps2-an500 images
+#             of scenarios 1 and 2 and the mock-free STM32H743 size check
+#             (cortex-m7.cmake, the MCU capacity profile; its configure runs the
+#             no-heap link check), a run of each planner image on
+#             qemu-system-arm -machine mps2-an500 -icount shift=0, the host's
+#             `handplan validate` on the path it printed, a value-by-value
 #             comparison with the host's `handplan plan --json`, and the libm
 #             probe image (newlib's sin/cos/pow against the host's libm)
 #
@@ -152,23 +154,13 @@ run_image() {
     -icount shift=0 -kernel "$elf"
 }
 
-step_firmware() {
-  local dir=build-cm7 out=build-cm7/run
-  local scenario=config/scenarios/iros09-scenario1.json
-  local elf=$dir/firmware_api/boards/mps2_an500/handplan_mps2_an500.elf
-  stamp "firmware: libccd for the Cortex-M7 (Debian source package, double precision)"
-  bash tools/cross/build_libccd_cm7.sh
-  stamp "firmware: host tools ($host_build)"
-  host_tools
-  stamp "firmware: configure (no-heap link check) + build"
-  cmake -S . -B "$dir" -G Ninja -DHANDPLAN_WERROR=ON -DCMAKE_BUILD_TYPE=Release \
-    -DCMAKE_TOOLCHAIN_FILE="$root/cmake/toolchains/cortex-m7.cmake" \
-    -DHANDPLAN_EMBED_SCENARIO="$host_build/tools/cross/handplan_embed_scenario" | grep -E 'no-heap' || true
-  cmake --build "$dir" -j "$jobs"
-  arm-none-eabi-size -A "$elf" | grep -E '^\.(text|data|bss|stack|vectors|init_array) '
+# One planner image's run on qemu and the host's checks of its path: the
+# host's `handplan validate`, then a value-by-value comparison with the host's
+# `handplan plan --json` (reported, not a failure).
+run_planner_image() {
+  local elf=$1 scenario=$2 out=$3
   mkdir -p "$out"
-
-  stamp "firmware: run on qemu-system-arm -machine mps2-an500 -icount shift=0"
+  stamp "firmware: $(basename "$elf") on qemu-system-arm -machine mps2-an500 -icount shift=0"
   local rc=0
   run_image "$elf" "$out/console.txt" || rc=$?
   grep '^handplan-firmware:' "$out/console.txt" || true
@@ -179,16 +171,39 @@ step_firmware() {
     cat "$out/console.txt" >&2
     return 1
   fi
-
-  stamp "firmware: host checks of the printed path"
+  stamp "firmware: host checks of the path $(basename "$elf") printed ($scenario)"
   "$host_build/tools/handplan" validate "$scenario" "$out/firmware-result.json"
   "$host_build/tools/handplan" plan "$scenario" --json >"$out/host-result.json"
   echo "cross: firmware vs host (handplan plan --json, same seed):"
   "$host_build/tools/cross/handplan_result_diff" "$out/host-result.json" "$out/firmware-result.json" || true
+}
+
+step_firmware() {
+  local dir=build-cm7 out=build-cm7/run
+  local boards=$dir/firmware_api/boards/mps2_an500
+  stamp "firmware: libccd for the Cortex-M7 (Debian source package, double precision)"
+  bash tools/cross/build_libccd_cm7.sh
+  stamp "firmware: host tools ($host_build)"
+  host_tools
+  stamp "firmware: configure (no-heap link check) + build"
+  cmake -S . -B "$dir" -G Ninja -DHANDPLAN_WERROR=ON -DCMAKE_BUILD_TYPE=Release \
+    -DCMAKE_TOOLCHAIN_FILE="$root/cmake/toolchains/cortex-m7.cmake" \
+    -DHANDPLAN_EMBED_SCENARIO="$host_build/tools/cross/handplan_embed_scenario" | grep -E 'no-heap' || true
+  # All the images, the mock-free size check for the STM32H743 included (its
+  # link fails when the image does not fit the part).
+  cmake --build "$dir" -j "$jobs"
+  local elf
+  for elf in handplan_mps2_an500 handplan_stm32h743_size_check; do
+    echo "cross: $elf.elf"
+    arm-none-eabi-size -A "$boards/$elf.elf" | grep -E '^\.(text|data|bss|bss\.sil_mock|stack|vectors|init_array) '
+  done
+
+  run_planner_image "$boards/handplan_mps2_an500.elf" config/scenarios/iros09-scenario1.json "$out"
+  run_planner_image "$boards/handplan_mps2_an500_scenario2.elf" config/scenarios/iros09-scenario2.json "$out/scenario2"
 
   # Why they may differ: newlib's libm against the host's, on the functions the checks call.
   stamp "firmware: libm probe (newlib on the M7 vs the host's libm)"
-  run_image "$dir/firmware_api/boards/mps2_an500/handplan_libm_probe.elf" "$out/libm-probe.txt"
+  run_image "$boards/handplan_libm_probe.elf" "$out/libm-probe.txt"
   "$host_build/tools/cross/handplan_libm_diff" "$out/libm-probe.txt" || true
 }
 

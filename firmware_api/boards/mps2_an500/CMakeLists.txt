@@ -39,16 +39,25 @@ else()
   set(_hp_gen_target handplan_host_tools)
 endif()
 
-# ---- the embedded scenario, generated from JSON -------------------------------
-set(_hp_gen_dir "${CMAKE_CURRENT_BINARY_DIR}/embedded")
+# ---- the embedded scenarios, generated from JSON ------------------------------
+# handplan_embed(<dir> <scenario.json>): embedded_scenario.{hpp,cpp} in <dir>.
 file(GLOB _hp_robot_files CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/config/robots/*.json")
-add_custom_command(
-  OUTPUT "${_hp_gen_dir}/embedded_scenario.hpp" "${_hp_gen_dir}/embedded_scenario.cpp"
-  COMMAND ${CMAKE_COMMAND} -E make_directory "${_hp_gen_dir}"
-  COMMAND "${_hp_gen}" "${HANDPLAN_FIRMWARE_SCENARIO}" --out-dir "${_hp_gen_dir}"
-  DEPENDS "${_hp_gen}" ${_hp_gen_target} "${HANDPLAN_FIRMWARE_SCENARIO}" ${_hp_robot_files}
-  COMMENT "Generating the embedded scenario from ${HANDPLAN_FIRMWARE_SCENARIO}"
-  VERBATIM)
+function(handplan_embed dir scenario)
+  add_custom_command(
+    OUTPUT "${dir}/embedded_scenario.hpp" "${dir}/embedded_scenario.cpp"
+    COMMAND ${CMAKE_COMMAND} -E make_directory "${dir}"
+    COMMAND "${_hp_gen}" "${scenario}" --out-dir "${dir}"
+    DEPENDS "${_hp_gen}" ${_hp_gen_target} "${scenario}" ${_hp_robot_files}
+    COMMENT "Generating the embedded scenario from ${scenario}"
+    VERBATIM)
+endfunction()
+set(_hp_gen_dir "${CMAKE_CURRENT_BINARY_DIR}/embedded")
+handplan_embed("${_hp_gen_dir}" "${HANDPLAN_FIRMWARE_SCENARIO}")
+# The paper's second scenario, planned by an image of its own.
+set(HANDPLAN_FIRMWARE_SCENARIO2 "${PROJECT_SOURCE_DIR}/config/scenarios/iros09-scenario2.json" CACHE FILEPATH
+    "Scenario compiled into the second planner image (handplan_mps2_an500_scenario2)")
+set(_hp_gen_dir2 "${CMAKE_CURRENT_BINARY_DIR}/embedded-scenario2")
+handplan_embed("${_hp_gen_dir2}" "${HANDPLAN_FIRMWARE_SCENARIO2}")
 
 # ---- the no-heap link ----------------------------------------------------------
 # 32-bit ARM: size_t is unsigned int, so operator new(size_t) is _Znwj.
@@ -74,26 +83,46 @@ handplan_check_no_heap_link("${_hp_wrap_options}")
 
 # ---- the images ------------------------------------------------------------------
 find_program(HANDPLAN_ARM_SIZE arm-none-eabi-size REQUIRED)
-# handplan_board_image(<target> <sources...>): startup, linker script, the
-# no-heap link; prints its size after the link.
+# handplan_board_image(<target> [LINKER_SCRIPT <file>] <sources...>): startup,
+# the linker script (mps2_an500.ld unless given), the no-heap link; prints its
+# size after the link.
 function(handplan_board_image target)
-  add_executable(${target} startup.cpp board.cpp semihosting.cpp ${ARGN})
-  set_target_properties(${target} PROPERTIES SUFFIX ".elf" LINK_DEPENDS "${_hp_ld}")
+  cmake_parse_arguments(PARSE_ARGV 1 _img "" "LINKER_SCRIPT" "")
+  set(_ld "${_hp_ld}")
+  if(_img_LINKER_SCRIPT)
+    set(_ld "${_img_LINKER_SCRIPT}")
+  endif()
+  add_executable(${target} startup.cpp board.cpp semihosting.cpp ${_img_UNPARSED_ARGUMENTS})
+  set_target_properties(${target} PROPERTIES SUFFIX ".elf"
+    LINK_DEPENDS "${_ld};${CMAKE_CURRENT_SOURCE_DIR}/image_sections.ld")
   target_include_directories(${target} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
   handplan_strict_warnings(${target})
-  target_link_options(${target} PRIVATE
-    "-T${_hp_ld}" "-Wl,-Map=$<TARGET_FILE_DIR:${target}>/${target}.map" ${_hp_wrap_options})
+  target_link_options(${target} PRIVATE "-L${CMAKE_CURRENT_SOURCE_DIR}"
+    "-T${_ld}" "-Wl,-Map=$<TARGET_FILE_DIR:${target}>/${target}.map" ${_hp_wrap_options})
   add_custom_command(TARGET ${target} POST_BUILD COMMAND "${HANDPLAN_ARM_SIZE}" "$<TARGET_FILE:${target}>" VERBATIM)
 endfunction()
 
-# The planner image: scenario 1 through the C firmware API on the mock devices.
-handplan_board_image(handplan_mps2_an500
-  decimal.cpp json_writer.cpp plan_json.cpp image_app.cpp mock_devices.cpp main.cpp
-  "${_hp_gen_dir}/embedded_scenario.cpp")
-target_include_directories(handplan_mps2_an500 PRIVATE "${_hp_gen_dir}")
-target_compile_definitions(handplan_mps2_an500 PRIVATE
-  HANDPLAN_IMAGE_STEP_BUDGET=${HANDPLAN_FIRMWARE_STEP_BUDGET})
-target_link_libraries(handplan_mps2_an500 PRIVATE handplan::firmware_api handplan::sim handplan::planner)
+# handplan_planner_image(<target> <generated dir> <devices source> [LINKER_SCRIPT <file>]):
+# the embedded scenario planned through the C firmware API on the devices.
+function(handplan_planner_image target gen_dir devices)
+  handplan_board_image(${target} ${ARGN}
+    decimal.cpp json_writer.cpp plan_json.cpp image_app.cpp ${devices} main.cpp "${gen_dir}/embedded_scenario.cpp")
+  target_include_directories(${target} PRIVATE "${gen_dir}")
+  target_compile_definitions(${target} PRIVATE HANDPLAN_IMAGE_STEP_BUDGET=${HANDPLAN_FIRMWARE_STEP_BUDGET})
+  target_link_libraries(${target} PRIVATE handplan::firmware_api handplan::planner)
+endfunction()
+
+# The planner images: scenario 1 and 2 on the SIL mock devices.
+handplan_planner_image(handplan_mps2_an500 "${_hp_gen_dir}" mock_devices.cpp)
+target_link_libraries(handplan_mps2_an500 PRIVATE handplan::sim)
+handplan_planner_image(handplan_mps2_an500_scenario2 "${_hp_gen_dir2}" mock_devices.cpp)
+target_link_libraries(handplan_mps2_an500_scenario2 PRIVATE handplan::sim)
+
+# The mock-free size check: the same planner image with the board stub in
+# place of the SIL mock, linked for a real part's memory map (stm32h743.ld);
+# the link fails when it does not fit. Built, not run.
+handplan_planner_image(handplan_stm32h743_size_check "${_hp_gen_dir}" stub_devices.cpp
+  LINKER_SCRIPT "${CMAKE_CURRENT_SOURCE_DIR}/stm32h743.ld")
 
 # The libm probe: newlib's sin, cos and pow on a seeded input stream, for the
 # host to compare with its own (tools/cross/libm_diff.cpp).

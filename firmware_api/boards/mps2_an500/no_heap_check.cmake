@@ -7,7 +7,7 @@
 function(handplan_check_no_heap_link wrap_options)
   set(_dir "${CMAKE_CURRENT_LIST_DIR}")
   set(_srcs "${_dir}/heap_canary.cpp" "${_dir}/startup.cpp" "${_dir}/board.cpp" "${_dir}/semihosting.cpp")
-  set(_link -T${_dir}/mps2_an500.ld ${wrap_options})
+  set(_link -L${_dir} -T${_dir}/mps2_an500.ld ${wrap_options})
   # Link executables here, whatever the toolchain says for ordinary checks.
   set(CMAKE_TRY_COMPILE_TARGET_TYPE EXECUTABLE)
 
