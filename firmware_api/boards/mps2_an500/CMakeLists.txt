@@ -12,7 +12,7 @@ include(ExternalProject)
 
 set(HANDPLAN_FIRMWARE_SCENARIO "${PROJECT_SOURCE_DIR}/config/scenarios/iros09-scenario1.json" CACHE FILEPATH
     "Scenario compiled into the firmware image")
-set(HANDPLAN_FIRMWARE_STEP_BUDGET 20 CACHE STRING "Collision checks per handplan_plan_step in the image")
+set(HANDPLAN_FIRMWARE_STEP_BUDGET 10 CACHE STRING "Collision checks per handplan_plan_step in the image")
 # The firmware API's static context is sized by the capacity profile
 # (HANDPLAN_MCU_PROFILE, config/include/handplan/config/capacities.hpp).
 set(HANDPLAN_EMBED_SCENARIO "" CACHE FILEPATH

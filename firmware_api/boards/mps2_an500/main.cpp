@@ -12,14 +12,15 @@
 #include "semihosting.hpp"
 
 #ifndef HANDPLAN_IMAGE_STEP_BUDGET
-#define HANDPLAN_IMAGE_STEP_BUDGET 20
+#define HANDPLAN_IMAGE_STEP_BUDGET 10
 #endif
 
 namespace {
 
 namespace board = handplan::board;
 
-// Collision checks per plan_step: what a 1 kHz controller might grant per cycle.
+// Collision checks per plan_step: what a 1 kHz controller might grant per cycle
+// (10: the longest step stays under 0.5 M instructions, below 1 ms at 600 MHz).
 constexpr long long kStepBudget = HANDPLAN_IMAGE_STEP_BUDGET;
 
 void write_to_console(const char* text, void*) { board::semihost_write0(text); }
