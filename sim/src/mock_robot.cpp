@@ -95,7 +95,10 @@ Status default_mock_config(const RobotModel& robot, MockConfig* out) noexcept {
   c.hand.joint_count = kHandDofs;
   // Arm: a research arm carrying the 1.8 kg hand; inertias reflected to the
   // joint, shoulder to wrist. Velocity 90 deg/s, acceleration 6 rad/s^2.
-  static constexpr double kArmInertia[kMaxArmJoints] = {0.6, 0.3, 0.05, 0.05, 0.02, 0.02, 0.01};
+  // (Seven values: the host's arms; the MCU profile has fewer joints.)
+  static constexpr double kArmInertia[] = {0.6, 0.3, 0.05, 0.05, 0.02, 0.02, 0.01};
+  static_assert(kMaxArmJoints <= static_cast<int>(sizeof(kArmInertia) / sizeof(kArmInertia[0])),
+                "an inertia for every arm joint");
   for (int j = 0; j < robot.arm_dofs; ++j) {
     ServoParams& p = c.arm.joints[idx(j)];
     p.inertia = kArmInertia[j];

@@ -16,8 +16,8 @@ MEMORY
   PSRAM (rwx) : ORIGIN = 0x60000000, LENGTH = 16M
 }
 
-/* Measured peak use of one plan is in docs/FIRMWARE.md; this leaves headroom. */
-__stack_size = 64K;
+/* The measured peak of a plan is 9,832 B (docs/FIRMWARE.md); this leaves headroom. */
+__stack_size = 16K;
 
 /* The output sections, shared with the mock-free size check (stm32h743.ld). */
 INCLUDE image_sections.ld

@@ -41,8 +41,14 @@ extern "C" {
 const char* handplan_version(void);
 /* The ABI version the library was built with (compare with HANDPLAN_ABI_VERSION). */
 int handplan_abi_version(void);
-/* Largest DOF count of a robot (arm joints + 13). */
+/* Largest DOF count of a robot (arm joints + 13): 20, or 16 in the MCU
+ * capacity profile (HANDPLAN_MCU_PROFILE, which the build passes to every
+ * user of the library; handplan/config/capacities.hpp). */
+#if defined(HANDPLAN_MCU_PROFILE) && HANDPLAN_MCU_PROFILE
+#define HANDPLAN_MAX_DOFS 16
+#else
 #define HANDPLAN_MAX_DOFS 20
+#endif
 
 /* A robot model (kinematics, joint ranges, collision shapes, PMD model).
  * Opaque in C; built in C++ (firmware_bindings.hpp: a handplan::RobotModel

@@ -57,8 +57,11 @@ inline constexpr int kConnectNodes = HANDPLAN_CAPACITY(8192, 1024);
 inline constexpr int kRoadmapEdges = HANDPLAN_CAPACITY(32768, 4096);  // roadmap edges (8 per node on the host, 4 on an MCU)
 inline constexpr int kPathCapacity = HANDPLAN_CAPACITY(512, 128);  // waypoints (or node ids) of one path
 inline constexpr int kNearestCapacity = 32;   // neighbours one k-nearest query returns
-inline constexpr int kMaxLayers = 256;        // FIND PATH: arm configurations θ_k along the line (k_max)
-inline constexpr int kMaxHandSet = 256;       // FIND PATH: hand configurations in S (N = n_per_dim * j)
+// FIND PATH: arm configurations θ_k along the line (k_max; the paper's
+// scenarios: 21) and hand configurations in S (N = n_per_dim * j; at most
+// 8 * 11 = 88 with the defaults), each a DofVector.
+inline constexpr int kMaxLayers = HANDPLAN_CAPACITY(256, 64);
+inline constexpr int kMaxHandSet = HANDPLAN_CAPACITY(256, 128);
 
 // ---- batched checks -------------------------------------------------------------
 // Configurations one batched check evaluates together (a multiple of every
