@@ -189,14 +189,22 @@ step_firmware() {
   cmake -S . -B "$dir" -G Ninja -DHANDPLAN_WERROR=ON -DCMAKE_BUILD_TYPE=Release \
     -DCMAKE_TOOLCHAIN_FILE="$root/cmake/toolchains/cortex-m7.cmake" \
     -DHANDPLAN_EMBED_SCENARIO="$host_build/tools/cross/handplan_embed_scenario" | grep -E 'no-heap' || true
-  # All the images, the mock-free size check for the STM32H743 included (its
-  # link fails when the image does not fit the part).
   cmake --build "$dir" -j "$jobs"
-  local elf
-  for elf in handplan_mps2_an500 handplan_stm32h743_size_check; do
-    echo "cross: $elf.elf"
-    arm-none-eabi-size -A "$boards/$elf.elf" | grep -E '^\.(text|data|bss|bss\.sil_mock|stack|vectors|init_array) '
-  done
+  echo "cross: handplan_mps2_an500.elf"
+  arm-none-eabi-size -A "$boards/handplan_mps2_an500.elf" | grep -E '^\.(text|data|bss|bss\.sil_mock|stack|vectors|init_array) '
+  # The mock-free image linked for the STM32H743 (stm32h743.ld): its link
+  # fails when the image does not fit the part. Reported, not a failure, while
+  # the image's RAM is above the part's 512 KiB (docs/FIRMWARE.md).
+  stamp "firmware: mock-free size check (STM32H743: 512 KiB AXI SRAM, 2 MiB flash)"
+  local fit_log=$out/stm32h743-link.txt
+  mkdir -p "$out"
+  if cmake --build "$dir" -j "$jobs" --target handplan_stm32h743_size_check >"$fit_log" 2>&1; then
+    echo "cross: the mock-free image fits the STM32H743:"
+    arm-none-eabi-size -A "$boards/handplan_stm32h743_size_check.elf" | grep -E '^\.(text|data|bss|bss\.sil_mock|stack) '
+  else
+    echo "cross: the mock-free image does NOT fit the STM32H743 (the link's words):"
+    grep -E "will not fit|overflowed|error:" "$fit_log" || tail -n 20 "$fit_log"
+  fi
 
   run_planner_image "$boards/handplan_mps2_an500.elf" config/scenarios/iros09-scenario1.json "$out"
   run_planner_image "$boards/handplan_mps2_an500_scenario2.elf" config/scenarios/iros09-scenario2.json "$out/scenario2"

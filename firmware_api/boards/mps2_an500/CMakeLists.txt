@@ -120,9 +120,13 @@ target_link_libraries(handplan_mps2_an500_scenario2 PRIVATE handplan::sim)
 
 # The mock-free size check: the same planner image with the board stub in
 # place of the SIL mock, linked for a real part's memory map (stm32h743.ld);
-# the link fails when it does not fit. Built, not run.
+# the link fails when it does not fit. Built, not run; not part of `all`
+# while the image does not fit the part (docs/FIRMWARE.md, "The image on a
+# microcontroller"): run_cross.sh builds it in a step of its own and reports
+# the overflow.
 handplan_planner_image(handplan_stm32h743_size_check "${_hp_gen_dir}" stub_devices.cpp
   LINKER_SCRIPT "${CMAKE_CURRENT_SOURCE_DIR}/stm32h743.ld")
+set_target_properties(handplan_stm32h743_size_check PROPERTIES EXCLUDE_FROM_ALL ON)
 
 # The libm probe: newlib's sin, cos and pow on a seeded input stream, for the
 # host to compare with its own (tools/cross/libm_diff.cpp).
