@@ -18,6 +18,7 @@
 
 #include "decimal.hpp"
 #include "embedded_scenario.hpp"
+#include "handplan/firmware_bindings.hpp"
 #include "handplan/planner/pmd_planner.hpp"
 #include "image_app.hpp"
 #include "json_writer.hpp"
@@ -304,6 +305,21 @@ TEST_CASE("embedded scenario: the generated structs hold exactly what the JSON l
     CHECK((a.shape.radius == b.shape.radius && a.shape.half_length == b.shape.half_length));
     CHECK(a.shape.half_extents == b.shape.half_extents);
     CHECK(a.shape.vertex_count == b.shape.vertex_count);
+  }
+  // The scene as the C API's constant data: what obstacle_view() makes of each loaded obstacle.
+  REQUIRE(handplan::embedded::kObstacleCount == s.scene->count);
+  for (int i = 0; i < s.scene->count; ++i) {
+    const handplan_obstacle& a = handplan::embedded::kObstacles[i];
+    const handplan_obstacle b = handplan::firmware::obstacle_view(s.scene->obstacles[static_cast<std::size_t>(i)]);
+    CHECK(std::string(a.name) == b.name);
+    CHECK(a.type == b.type);
+    CHECK((a.radius == b.radius && a.half_length == b.half_length));
+    CHECK(std::memcmp(a.half_extents, b.half_extents, sizeof a.half_extents) == 0);
+    CHECK(std::memcmp(a.position, b.position, sizeof a.position) == 0);
+    CHECK(std::memcmp(a.rotation, b.rotation, sizeof a.rotation) == 0);
+    REQUIRE(a.vertex_count == b.vertex_count);
+    CHECK((a.vertex_count == 0 ||
+           std::memcmp(a.vertices, b.vertices, 3 * sizeof(double) * static_cast<std::size_t>(a.vertex_count)) == 0));
   }
 
   CHECK(request.start == s.start.q);

@@ -18,19 +18,11 @@ struct InPlace {
   T& make() noexcept { return *new (bytes) T(); }
 };
 
-InPlace<handplan_robot> g_robot;
-InPlace<Scene> g_scene;  // the embedded scene (the firmware API copies it)
+InPlace<handplan_robot> g_robot;  // the embedded robot (handplan_init copies it)
 InPlace<PlanRequest> g_request;
 const PlanRequest* g_req = nullptr;  // the embedded query, once made
 handplan_hal g_hal;
-handplan_obstacle g_obstacles[kMaxObstacles];
 double g_path[kImagePathWaypoints * kMaxDofs];
-
-// The scene in the C API's terms (the C API copies it).
-int to_obstacles(const Scene& scene) noexcept {
-  for (int i = 0; i < scene.count; ++i) g_obstacles[i] = firmware::obstacle_view(scene.obstacles[static_cast<std::size_t>(i)]);
-  return scene.count;
-}
 
 // The C API passes the seed, the check budget, the dimension cap and the edge
 // mode; everything else is the planners' default.
@@ -61,11 +53,9 @@ ImageRun plan_embedded(std::int64_t step_budget, TickSource ticks) noexcept {
   ImageRun run;
   const embedded::ScenarioInfo& info = embedded::kScenario;
   handplan_robot& robot = g_robot.make();
-  Scene& scene = g_scene.make();
   PlanRequest& req = g_request.make();
   g_req = &req;
   embedded::fill_robot(robot.model);
-  embedded::fill_scene(scene);
   embedded::fill_request(req);
   run.params_match = params_match_api(req.params);
   if (info.max_velocity == nullptr) return fail(run, "limits (the robot has no limits file)", HANDPLAN_ERR_INVALID_ARGUMENT);
@@ -73,8 +63,8 @@ ImageRun plan_embedded(std::int64_t step_budget, TickSource ticks) noexcept {
   // The devices (the SIL mock, or a board's) start at the query's start posture.
   double period = 0.0;
   const char* failed = nullptr;
-  const Status dst = make_devices(robot.model, scene, req.start.data(), robot.model.dof_count, &g_hal.devices,
-                                  &period, &failed);
+  const Status dst =
+      make_devices(robot.model, req.start.data(), robot.model.dof_count, &g_hal.devices, &period, &failed);
   if (dst != Status::Ok) return fail(run, failed, static_cast<handplan_status>(static_cast<int>(dst)));
 
   handplan_config config;
@@ -91,7 +81,8 @@ ImageRun plan_embedded(std::int64_t step_budget, TickSource ticks) noexcept {
   config.limit_count = robot.model.dof_count;
   handplan_status st = handplan_init(&config);
   if (st != HANDPLAN_OK) return fail(run, "handplan_init", st);
-  st = handplan_set_scene(g_obstacles, to_obstacles(scene));
+  // The scene as constant data (embedded::kObstacles, in flash): the API copies it.
+  st = handplan_set_scene(embedded::kObstacles, embedded::kObstacleCount);
   if (st != HANDPLAN_OK) return fail(run, "handplan_set_scene", st);
 
   handplan_plan_request r;

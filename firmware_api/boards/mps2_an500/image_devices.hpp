@@ -5,15 +5,16 @@
 #pragma once
 
 #include "handplan/config/status.hpp"
-#include "handplan/geometry/collision_world.hpp"
+#include "handplan/geometry/robot_model.hpp"
 #include "handplan/hal/robot_hal.hpp"
 
 namespace handplan::board {
 
-// The devices at the posture `start` (dof_count values, rad), bound into
-// `hal`; `period` gets their control period (s). A null `failed` on success,
-// else the name of the call that failed.
-Status make_devices(const RobotModel& robot, const Scene& scene, const double* start, int dof_count,
-                    hal::RobotHal* hal, double* period, const char** failed) noexcept;
+// The devices of `robot` at the posture `start` (dof_count values, rad),
+// bound into `hal`; `period` gets their control period (s). A null `failed`
+// on success, else the name of the call that failed. (The mock senses the
+// embedded scene, which it builds itself.)
+Status make_devices(const RobotModel& robot, const double* start, int dof_count, hal::RobotHal* hal,
+                    double* period, const char** failed) noexcept;
 
 }  // namespace handplan::board

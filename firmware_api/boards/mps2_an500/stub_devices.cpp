@@ -110,8 +110,8 @@ StubEStop g_estop;
 
 }  // namespace
 
-Status make_devices(const RobotModel& robot, const Scene&, const double* start, int dof_count,
-                    hal::RobotHal* hal, double* period, const char** failed) noexcept {
+Status make_devices(const RobotModel& robot, const double* start, int dof_count, hal::RobotHal* hal,
+                    double* period, const char** failed) noexcept {
   if (start == nullptr || robot.arm_dofs != kMaxArmJoints || dof_count != robot.arm_dofs + kHandDofs) {
     *failed = "board stub (the arm's joint count)";
     return Status::InvalidArgument;

@@ -55,7 +55,7 @@ inline constexpr int kRoadmapNodes = HANDPLAN_CAPACITY(4096, 1024);  // roadmap 
 // Why twice the full-space baselines' nodes: docs/PLANNER.md, "pmd-connect".
 inline constexpr int kConnectNodes = HANDPLAN_CAPACITY(8192, 1024);
 inline constexpr int kRoadmapEdges = HANDPLAN_CAPACITY(32768, 4096);  // roadmap edges (8 per node on the host, 4 on an MCU)
-inline constexpr int kPathCapacity = HANDPLAN_CAPACITY(512, 128);  // waypoints (or node ids) of one path
+inline constexpr int kPathCapacity = HANDPLAN_CAPACITY(512, 64);  // waypoints (or node ids) of one path
 inline constexpr int kNearestCapacity = 32;   // neighbours one k-nearest query returns
 // FIND PATH: arm configurations θ_k along the line (k_max; the paper's
 // scenarios: 21) and hand configurations in S (N = n_per_dim * j; at most
@@ -80,7 +80,7 @@ inline constexpr int kFirmwareRoadmapEdges = HANDPLAN_CAPACITY(32768, 4096);
 // Twice FIND PATH's roadmap nodes fit in its memory on the host (181 B per
 // tree node against 201 B per roadmap node plus 8 edges of 32 B).
 inline constexpr int kFirmwareConnectNodes = HANDPLAN_CAPACITY(8192, 1024);
-inline constexpr int kFirmwarePathWaypoints = HANDPLAN_CAPACITY(512, 128);
+inline constexpr int kFirmwarePathWaypoints = HANDPLAN_CAPACITY(512, 64);
 
 }  // namespace handplan
 
