@@ -117,6 +117,13 @@ handplan_planner_image(handplan_mps2_an500 "${_hp_gen_dir}" mock_devices.cpp)
 target_link_libraries(handplan_mps2_an500 PRIVATE handplan::sim)
 handplan_planner_image(handplan_mps2_an500_scenario2 "${_hp_gen_dir2}" mock_devices.cpp)
 target_link_libraries(handplan_mps2_an500_scenario2 PRIVATE handplan::sim)
+# The same two with FIND PATH (HANDPLAN_PLANNER_PMD) for its figures.
+handplan_planner_image(handplan_mps2_an500_pmd "${_hp_gen_dir}" mock_devices.cpp)
+handplan_planner_image(handplan_mps2_an500_scenario2_pmd "${_hp_gen_dir2}" mock_devices.cpp)
+foreach(_img handplan_mps2_an500_pmd handplan_mps2_an500_scenario2_pmd)
+  target_link_libraries(${_img} PRIVATE handplan::sim)
+  target_compile_definitions(${_img} PRIVATE HANDPLAN_IMAGE_PLANNER=HANDPLAN_PLANNER_PMD)
+endforeach()
 
 # The mock-free size check: the same planner image with the board stub in
 # place of the SIL mock, linked for a real part's memory map (stm32h743.ld);

@@ -69,6 +69,9 @@ ImageRun plan_embedded(std::int64_t step_budget, TickSource ticks) noexcept {
 
   handplan_config config;
   handplan_default_config(&config);
+#ifdef HANDPLAN_IMAGE_PLANNER
+  config.planner = HANDPLAN_IMAGE_PLANNER;  // an image of the other planner (the board's CMakeLists)
+#endif
   run.planner = config.planner;
   config.robot = &robot;
   config.hal = &g_hal;
@@ -79,10 +82,16 @@ ImageRun plan_embedded(std::int64_t step_budget, TickSource ticks) noexcept {
   config.max_acceleration = info.max_acceleration;
   config.max_jerk = info.max_jerk;
   config.limit_count = robot.model.dof_count;
+  std::uint64_t t0 = now(ticks);
   handplan_status st = handplan_init(&config);
+  std::uint64_t t1 = now(ticks);
+  run.init_ticks = t1 - t0;
   if (st != HANDPLAN_OK) return fail(run, "handplan_init", st);
   // The scene as constant data (embedded::kObstacles, in flash): the API copies it.
+  t0 = now(ticks);
   st = handplan_set_scene(embedded::kObstacles, embedded::kObstacleCount);
+  t1 = now(ticks);
+  run.set_scene_ticks = t1 - t0;
   if (st != HANDPLAN_OK) return fail(run, "handplan_set_scene", st);
 
   handplan_plan_request r;
@@ -95,9 +104,9 @@ ImageRun plan_embedded(std::int64_t step_budget, TickSource ticks) noexcept {
   r.max_dimension = req.params.max_dimension;
   r.edge_mode = req.params.mode == EdgeMode::Paper ? HANDPLAN_EDGES_PAPER : HANDPLAN_EDGES_LAZY;
 
-  std::uint64_t t0 = now(ticks);
+  t0 = now(ticks);
   st = handplan_plan_begin(&r);
-  std::uint64_t t1 = now(ticks);
+  t1 = now(ticks);
   run.plan_ticks += t1 - t0;
   run.max_step_ticks = t1 - t0;
   if (st != HANDPLAN_OK) return fail(run, "handplan_plan_begin", st);

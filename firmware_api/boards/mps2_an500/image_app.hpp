@@ -29,6 +29,8 @@ struct ImageRun {
   // Timing in `ticks` units (0 without a tick source).
   std::uint64_t plan_ticks = 0;      // plan_begin and every plan_step
   std::uint64_t max_step_ticks = 0;  // the longest single call
+  std::uint64_t init_ticks = 0;      // handplan_init (the robot's self-pair proof included)
+  std::uint64_t set_scene_ticks = 0; // handplan_set_scene
   int steps = 0;                     // plan_step calls
 };
 

@@ -91,6 +91,8 @@ extern "C" int handplan_firmware_main() {
 
   const double instructions = instructions_of(run.plan_ticks);
   const double step_instructions = instructions_of(run.max_step_ticks);
+  const double init_instructions = instructions_of(run.init_ticks);
+  const double set_scene_instructions = instructions_of(run.set_scene_ticks);
   board::semihost_write0("----- BEGIN handplan-result -----\n");
   {
     board::JsonWriter w(board::TextSink{write_to_console, nullptr});
@@ -115,6 +117,10 @@ extern "C" int handplan_firmware_main() {
     w.value(instructions);
     w.key("max_step_instructions");
     w.value(step_instructions);
+    w.key("init_instructions");
+    w.value(init_instructions);
+    w.key("set_scene_instructions");
+    w.value(set_scene_instructions);
     w.key("instructions_per_tick_measured");
     w.value(per_tick);
     w.key("stack_peak_bytes");
@@ -133,6 +139,8 @@ extern "C" int handplan_firmware_main() {
   say("plan: ", Number(instructions).text, " instructions, ", Number(instructions / 600e3).text,
       " ms at 600 MHz and 1 instruction per cycle; longest step ", Number(step_instructions).text,
       " instructions (", Number(step_instructions / 600.0).text, " us at 600 MHz)");
+  say("init: ", Number(init_instructions).text, " instructions (handplan_init); set_scene: ",
+      Number(set_scene_instructions).text, " instructions");
   say("stack: peak ", Number(static_cast<long long>(stack_peak)).text, " of ",
       Number(static_cast<long long>(board::stack_size())).text, " bytes");
   board::finish_embedded();
