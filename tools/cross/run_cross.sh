@@ -159,6 +159,7 @@ run_image() {
 # `handplan plan --json` (reported, not a failure).
 run_planner_image() {
   local elf=$1 scenario=$2 out=$3
+  shift 3  # the rest: the host plan's options (the image's planner)
   mkdir -p "$out"
   stamp "firmware: $(basename "$elf") on qemu-system-arm -machine mps2-an500 -icount shift=0"
   local rc=0
@@ -173,8 +174,8 @@ run_planner_image() {
   fi
   stamp "firmware: host checks of the path $(basename "$elf") printed ($scenario)"
   "$host_build/tools/handplan" validate "$scenario" "$out/firmware-result.json"
-  "$host_build/tools/handplan" plan "$scenario" --json >"$out/host-result.json"
-  echo "cross: firmware vs host (handplan plan --json, same seed):"
+  "$host_build/tools/handplan" plan "$scenario" --json "$@" >"$out/host-result.json"
+  echo "cross: firmware vs host (handplan plan --json $*, same seed):"
   "$host_build/tools/cross/handplan_result_diff" "$out/host-result.json" "$out/firmware-result.json" || true
 }
 
@@ -208,6 +209,10 @@ step_firmware() {
 
   run_planner_image "$boards/handplan_mps2_an500.elf" config/scenarios/iros09-scenario1.json "$out"
   run_planner_image "$boards/handplan_mps2_an500_scenario2.elf" config/scenarios/iros09-scenario2.json "$out/scenario2"
+  # FIND PATH's figures beside the default planner's.
+  run_planner_image "$boards/handplan_mps2_an500_pmd.elf" config/scenarios/iros09-scenario1.json "$out/pmd" --planner pmd
+  run_planner_image "$boards/handplan_mps2_an500_scenario2_pmd.elf" config/scenarios/iros09-scenario2.json \
+    "$out/scenario2-pmd" --planner pmd
 
   # Why they may differ: newlib's libm against the host's, on the functions the checks call.
   stamp "firmware: libm probe (newlib on the M7 vs the host's libm)"

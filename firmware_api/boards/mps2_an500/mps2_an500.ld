@@ -16,8 +16,9 @@ MEMORY
   PSRAM (rwx) : ORIGIN = 0x60000000, LENGTH = 16M
 }
 
-/* The measured peak of a plan is 9,832 B (docs/FIRMWARE.md); this leaves headroom. */
-__stack_size = 16K;
+/* The measured peak of a plan is 14,088 B with FIND PATH, 9,912 B with PMD-Connect
+ * (docs/FIRMWARE.md); this leaves headroom. */
+__stack_size = 24K;
 
 /* The output sections, shared with the mock-free size check (stm32h743.ld). */
 INCLUDE image_sections.ld

@@ -21,8 +21,8 @@ MEMORY
   DTCM  (rwx) : ORIGIN = 0x20000000, LENGTH = 128K
 }
 
-/* The measured peak of a plan, 9,832 B (docs/FIRMWARE.md), with headroom. */
-__stack_size = 16K;
+/* The measured peak of a plan, 14,088 B with FIND PATH (docs/FIRMWARE.md), with headroom. */
+__stack_size = 24K;
 
 INCLUDE image_sections.ld
 
