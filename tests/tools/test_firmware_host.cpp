@@ -431,7 +431,10 @@ TEST_CASE("firmware image's run on this machine: through the C API on the mock d
   CHECK(run.status == HANDPLAN_OK);
   CHECK(run.steps > 1);             // the budget split the query
   CHECK(run.plan_ticks > 0);        // the tick source was used around every call
-  CHECK(ticks == 2 * (run.steps + 1));
+  // Two readings around each call: handplan_init, handplan_set_scene, plan_begin, every step.
+  CHECK(ticks == 2 * (run.steps + 1) + 4);
+  CHECK(run.init_ticks == 1);
+  CHECK(run.set_scene_ticks == 1);
 
   std::string text;
   {
