@@ -175,7 +175,7 @@ run_planner_image() {
   stamp "firmware: host checks of the path $(basename "$elf") printed ($scenario)"
   "$host_build/tools/handplan" validate "$scenario" "$out/firmware-result.json"
   "$host_build/tools/handplan" plan "$scenario" --json "$@" >"$out/host-result.json"
-  echo "cross: firmware vs host (handplan plan --json $*, same seed):"
+  echo "cross: firmware vs host (handplan plan --json${*:+ $*}, same seed):"
   "$host_build/tools/cross/handplan_result_diff" "$out/host-result.json" "$out/firmware-result.json" || true
 }
 
