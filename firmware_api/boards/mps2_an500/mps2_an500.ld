@@ -16,7 +16,7 @@ MEMORY
   PSRAM (rwx) : ORIGIN = 0x60000000, LENGTH = 16M
 }
 
-/* The measured peak of a plan is 14,088 B with FIND PATH, 9,912 B with PMD-Connect
+/* The measured peak of a plan is 14,080 B with FIND PATH, 9,912 B with PMD-Connect
  * (docs/FIRMWARE.md); this leaves headroom. */
 __stack_size = 24K;
 

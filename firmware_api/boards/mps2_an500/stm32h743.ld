@@ -21,7 +21,7 @@ MEMORY
   DTCM  (rwx) : ORIGIN = 0x20000000, LENGTH = 128K
 }
 
-/* The measured peak of a plan, 14,088 B with FIND PATH (docs/FIRMWARE.md), with headroom. */
+/* The measured peak of a plan, 14,080 B with FIND PATH (docs/FIRMWARE.md), with headroom. */
 __stack_size = 24K;
 
 INCLUDE image_sections.ld
