@@ -4,7 +4,7 @@
 
 #include "embedded_scenario.hpp"
 #include "handplan/firmware_bindings.hpp"
-#include "handplan/sim/mock_robot.hpp"
+#include "image_devices.hpp"
 #include "plan_json.hpp"
 
 namespace handplan::board {
@@ -18,20 +18,11 @@ struct InPlace {
   T& make() noexcept { return *new (bytes) T(); }
 };
 
-InPlace<handplan_robot> g_robot;
-InPlace<Scene> g_scene;
-InPlace<sim::MockRobot> g_mock;
+InPlace<handplan_robot> g_robot;  // the embedded robot (handplan_init copies it)
 InPlace<PlanRequest> g_request;
 const PlanRequest* g_req = nullptr;  // the embedded query, once made
 handplan_hal g_hal;
-handplan_obstacle g_obstacles[kMaxObstacles];
 double g_path[kImagePathWaypoints * kMaxDofs];
-
-// The scene in the C API's terms (the C API copies it).
-int to_obstacles(const Scene& scene) noexcept {
-  for (int i = 0; i < scene.count; ++i) g_obstacles[i] = firmware::obstacle_view(scene.obstacles[static_cast<std::size_t>(i)]);
-  return scene.count;
-}
 
 // The C API passes the seed, the check budget, the dimension cap and the edge
 // mode; everything else is the planners' default.
@@ -62,40 +53,45 @@ ImageRun plan_embedded(std::int64_t step_budget, TickSource ticks) noexcept {
   ImageRun run;
   const embedded::ScenarioInfo& info = embedded::kScenario;
   handplan_robot& robot = g_robot.make();
-  Scene& scene = g_scene.make();
   PlanRequest& req = g_request.make();
   g_req = &req;
   embedded::fill_robot(robot.model);
-  embedded::fill_scene(scene);
   embedded::fill_request(req);
   run.params_match = params_match_api(req.params);
   if (info.max_velocity == nullptr) return fail(run, "limits (the robot has no limits file)", HANDPLAN_ERR_INVALID_ARGUMENT);
 
-  // The mock devices start at the query's start posture.
-  sim::MockConfig mc;
-  if (sim::default_mock_config(robot.model, &mc) != Status::Ok) {
-    return fail(run, "sim::default_mock_config", HANDPLAN_ERR_INVALID_ARGUMENT);
-  }
-  sim::MockRobot& mock = g_mock.make();
-  const Status mst = mock.init(mc, &robot.model, &scene, req.start.data(), robot.model.dof_count);
-  if (mst != Status::Ok) return fail(run, "sim::MockRobot::init", static_cast<handplan_status>(static_cast<int>(mst)));
-  g_hal.devices = mock.robot_hal();
+  // The devices (the SIL mock, or a board's) start at the query's start posture.
+  double period = 0.0;
+  const char* failed = nullptr;
+  const Status dst =
+      make_devices(robot.model, req.start.data(), robot.model.dof_count, &g_hal.devices, &period, &failed);
+  if (dst != Status::Ok) return fail(run, failed, static_cast<handplan_status>(static_cast<int>(dst)));
 
   handplan_config config;
   handplan_default_config(&config);
+#ifdef HANDPLAN_IMAGE_PLANNER
+  config.planner = HANDPLAN_IMAGE_PLANNER;  // an image of the other planner (the board's CMakeLists)
+#endif
   run.planner = config.planner;
   config.robot = &robot;
   config.hal = &g_hal;
   config.arm_dofs = robot.model.arm_dofs;
   config.hand_dofs = kHandDofs;
-  config.period = mc.period;
+  config.period = period;
   config.max_velocity = info.max_velocity;
   config.max_acceleration = info.max_acceleration;
   config.max_jerk = info.max_jerk;
   config.limit_count = robot.model.dof_count;
+  std::uint64_t t0 = now(ticks);
   handplan_status st = handplan_init(&config);
+  std::uint64_t t1 = now(ticks);
+  run.init_ticks = t1 - t0;
   if (st != HANDPLAN_OK) return fail(run, "handplan_init", st);
-  st = handplan_set_scene(g_obstacles, to_obstacles(scene));
+  // The scene as constant data (embedded::kObstacles, in flash): the API copies it.
+  t0 = now(ticks);
+  st = handplan_set_scene(embedded::kObstacles, embedded::kObstacleCount);
+  t1 = now(ticks);
+  run.set_scene_ticks = t1 - t0;
   if (st != HANDPLAN_OK) return fail(run, "handplan_set_scene", st);
 
   handplan_plan_request r;
@@ -108,9 +104,9 @@ ImageRun plan_embedded(std::int64_t step_budget, TickSource ticks) noexcept {
   r.max_dimension = req.params.max_dimension;
   r.edge_mode = req.params.mode == EdgeMode::Paper ? HANDPLAN_EDGES_PAPER : HANDPLAN_EDGES_LAZY;
 
-  std::uint64_t t0 = now(ticks);
+  t0 = now(ticks);
   st = handplan_plan_begin(&r);
-  std::uint64_t t1 = now(ticks);
+  t1 = now(ticks);
   run.plan_ticks += t1 - t0;
   run.max_step_ticks = t1 - t0;
   if (st != HANDPLAN_OK) return fail(run, "handplan_plan_begin", st);

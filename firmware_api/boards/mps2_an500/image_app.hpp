@@ -8,17 +8,14 @@
 
 #include <cstdint>
 
+#include "handplan/config/capacities.hpp"
 #include "handplan/handplan_firmware.h"
 #include "json_writer.hpp"
 
 namespace handplan::board {
 
-// The longest path the image copies out (the board's CMakeLists sets it, and
-// firmware.cpp's HANDPLAN_FW_PATH_WAYPOINTS, from HANDPLAN_FIRMWARE_WAYPOINTS).
-#ifndef HANDPLAN_IMAGE_PATH_WAYPOINTS
-#define HANDPLAN_IMAGE_PATH_WAYPOINTS 128
-#endif
-inline constexpr int kImagePathWaypoints = HANDPLAN_IMAGE_PATH_WAYPOINTS;
+// The longest path the image copies out: as long as the firmware API's.
+inline constexpr int kImagePathWaypoints = kFirmwarePathWaypoints;
 
 using TickSource = std::uint64_t (*)();
 
@@ -32,6 +29,8 @@ struct ImageRun {
   // Timing in `ticks` units (0 without a tick source).
   std::uint64_t plan_ticks = 0;      // plan_begin and every plan_step
   std::uint64_t max_step_ticks = 0;  // the longest single call
+  std::uint64_t init_ticks = 0;      // handplan_init (the robot's self-pair proof included)
+  std::uint64_t set_scene_ticks = 0; // handplan_set_scene
   int steps = 0;                     // plan_step calls
 };
 

@@ -16,76 +16,9 @@ MEMORY
   PSRAM (rwx) : ORIGIN = 0x60000000, LENGTH = 16M
 }
 
-ENTRY(handplan_reset_handler)
+/* The measured peak of a plan is 14,080 B with FIND PATH, 9,912 B with PMD-Connect
+ * (docs/FIRMWARE.md); this leaves headroom. */
+__stack_size = 24K;
 
-/* Measured peak use of one plan is in docs/CROSS.md; this leaves headroom. */
-__stack_size = 64K;
-
-SECTIONS
-{
-  .vectors : ALIGN(128)
-  {
-    LONG(__stack_top)              /* word 0: the initial main stack pointer */
-    KEEP(*(.vectors))
-  } > CODE
-
-  .text :
-  {
-    *(.text .text.*)
-    *(.rodata .rodata.*)
-    . = ALIGN(8);
-  } > CODE
-
-  /* Unwind tables (none are needed with -fno-exceptions, but libgcc's objects carry them). */
-  .ARM.extab : { *(.ARM.extab* .gnu.linkonce.armextab.*) } > CODE
-  .ARM.exidx :
-  {
-    __exidx_start = .;
-    *(.ARM.exidx* .gnu.linkonce.armexidx.*)
-    __exidx_end = .;
-  } > CODE
-
-  .init_array :
-  {
-    . = ALIGN(4);
-    __preinit_array_start = .;
-    KEEP(*(.preinit_array))
-    __preinit_array_end = .;
-    __init_array_start = .;
-    KEEP(*(SORT(.init_array.*)))
-    KEEP(*(.init_array))
-    __init_array_end = .;
-  } > CODE
-
-  .stack (NOLOAD) :
-  {
-    . = ALIGN(8);
-    __stack_limit = .;
-    . = . + __stack_size;
-    . = ALIGN(8);
-    __stack_top = .;
-  } > RAM
-
-  .data :
-  {
-    . = ALIGN(8);
-    __data_start = .;
-    *(.data .data.*)
-    . = ALIGN(8);
-    __data_end = .;
-  } > RAM AT > CODE
-  __data_load = LOADADDR(.data);
-
-  .bss (NOLOAD) :
-  {
-    . = ALIGN(8);
-    __bss_start = .;
-    *(.bss .bss.*)
-    *(COMMON)
-    . = ALIGN(8);
-    __bss_end = .;
-  } > RAM
-
-  /* Destructors never run (main's return ends the program through semihosting). */
-  /DISCARD/ : { *(.fini_array*) *(.fini) }
-}
+/* The output sections, shared with the mock-free size check (stm32h743.ld). */
+INCLUDE image_sections.ld
