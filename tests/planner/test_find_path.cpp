@@ -345,9 +345,14 @@ TEST_CASE("planning allocates nothing (every planner, both scenarios)") {
     const PlanRequest paper = request_for(s, 3, EdgeMode::Paper);
     PlanRequest budget = lazy;
     budget.params.max_checks = 20000;
+    PlanRequest edge_by_edge = lazy;
+    edge_by_edge.params.lazy_order = LazyOrder::EdgeByEdge;
     test::CountAllocations counter;
     pmd->plan(lazy, *result);
     pmd->plan(paper, *result);
+    pmd->plan(edge_by_edge, *result);
+    // In steps: every step of FIND PATH paused and resumed.
+    for (Status st = pmd->begin(edge_by_edge, *result); st == Status::InProgress;) st = pmd->step(*result, 7);
     prm->plan(budget, *result);
     rrt->plan(budget, *result);
     CHECK(counter.count() == 0);

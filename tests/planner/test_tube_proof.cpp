@@ -1,4 +1,4 @@
-// FIND PATH's arm-tube proof (prove_tube_layer in pmd_planner.hpp, over
+// FIND PATH's arm-tube proof (prove_tube_layer in find_path/tube_proof.hpp, over
 // geometry/arm_box_proof): proven only where the checker agrees, on samples
 // of the whole box and of the whole glove cube; never on a committed scene
 // FIND PATH solves; before any sample, so the status comes at once.

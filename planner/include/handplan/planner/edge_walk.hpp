@@ -1,0 +1,90 @@
+// Lazy validation of a candidate path, edge by edge: the path's edges from
+// the start side, each checked in full by the straight-line local planner
+// (LocalPlanner::check_segment(from, to, false): both ends are roadmap nodes,
+// known valid) and marked Valid or Invalid, stopping at the first blocked
+// one — GraphSearch::lazy_astar's order, resumable. The alternative to the
+// coarse-to-fine PathSweep (path_sweep.hpp) behind LazyOrder::EdgeByEdge,
+// with the same begin()/advance() contract, except that advance() returns
+// after each edge it finds free, so that the caller may poll a budget or a
+// cancel flag between edges. Nothing allocates.
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+
+#include "handplan/planner/local_planner.hpp"
+#include "handplan/planner/path.hpp"
+#include "handplan/planner/roadmap.hpp"
+
+namespace handplan {
+
+template <std::size_t N, class Validity, class Distance = EuclideanDistance>
+class EdgeWalk {
+ public:
+  explicit EdgeWalk(Validity valid = Validity{}, Distance distance = Distance{}) noexcept
+      : valid_(valid), distance_(distance) {}
+  void set_validity(Validity valid) noexcept { valid_ = valid; }
+
+  // Sets up the walk along `path`: edge_into(node) is the roadmap edge by
+  // which the path reaches `node` (GraphSearch::edge_into). Nothing is
+  // checked yet. `path` must outlive the walk.
+  template <class RoadmapT, class EdgeInto>
+  void begin(const RoadmapT&, const NodePath<N>& path, EdgeInto edge_into, double resolution) noexcept {
+    path_ = &path;
+    count_ = path.size() > 1 ? path.size() - 1 : 0;
+    for (std::size_t i = 0; i < count_; ++i) edges_[i] = edge_into(path[i + 1]);
+    resolution_ = resolution;
+    at_ = 0;
+    in_edge_ = false;
+    blocked_ = kNoEdge;
+    state_ = SegmentState::Pending;
+  }
+
+  // Checks the next edge not yet Valid, with at most max_checks more checks
+  // (0: no limit). Pending: paused inside the edge (out of allowance), or the
+  // edge is free and marked Valid — call again for the next. Free: every edge
+  // of the path is Valid. Blocked: blocked_edge() is marked Invalid.
+  template <class RoadmapT>
+  SegmentState advance(RoadmapT& map, std::int64_t max_checks) noexcept {
+    if (state_ != SegmentState::Pending) return state_;
+    for (; at_ < count_; ++at_) {
+      const EdgeId e = edges_[at_];
+      if (map.edge_state(e) == EdgeState::Valid) continue;
+      LocalPlanner<Validity, Distance> local(valid_, resolution_, distance_);
+      if (!in_edge_) {
+        local.begin_segment(progress_, map.config((*path_)[at_]), map.config((*path_)[at_ + 1]), false);
+        in_edge_ = true;
+      }
+      const SegmentState st = local.advance_segment(progress_, max_checks);
+      if (st == SegmentState::Pending) return SegmentState::Pending;  // out of allowance: resume here
+      in_edge_ = false;
+      map.set_edge_state(e, st == SegmentState::Free ? EdgeState::Valid : EdgeState::Invalid);
+      if (st != SegmentState::Free) {
+        blocked_ = e;
+        return state_ = SegmentState::Blocked;
+      }
+      ++at_;
+      return SegmentState::Pending;  // one edge per call
+    }
+    return state_ = SegmentState::Free;
+  }
+
+  SegmentState state() const noexcept { return state_; }
+  EdgeId blocked_edge() const noexcept { return blocked_; }
+
+ private:
+  Validity valid_;
+  Distance distance_;
+  double resolution_ = kDefaultLocalResolution;
+  const NodePath<N>* path_ = nullptr;
+  std::array<EdgeId, N> edges_{};  // edges_[i] joins path node i to node i + 1
+  std::size_t count_ = 0;
+  std::size_t at_ = 0;        // the path edge being checked
+  bool in_edge_ = false;      // progress_ holds its check in progress
+  SegmentProgress progress_;
+  EdgeId blocked_ = kNoEdge;
+  SegmentState state_ = SegmentState::Blocked;
+};
+
+}  // namespace handplan
