@@ -2,11 +2,12 @@
 // the start side, each checked in full by the straight-line local planner
 // (LocalPlanner::check_segment(from, to, false): both ends are roadmap nodes,
 // known valid) and marked Valid or Invalid, stopping at the first blocked
-// one — GraphSearch::lazy_astar's order, resumable. The alternative to the
-// coarse-to-fine PathSweep (path_sweep.hpp) behind LazyOrder::EdgeByEdge,
-// with the same begin()/advance() contract, except that advance() returns
-// after each edge it finds free, so that the caller may poll a budget or a
-// cancel flag between edges. Nothing allocates.
+// one — GraphSearch::lazy_astar's order, resumable. LazyOrder::EdgeByEdge
+// of FIND PATH's search (find_path/search.hpp) and of the full-space PRM,
+// the alternative to the coarse-to-fine PathSweep (path_sweep.hpp), with
+// the same begin()/advance() contract, except that advance() returns after
+// each edge it finds free and asks the caller before each edge, so that a
+// budget or a cancel flag can be polled between edges. Nothing allocates.
 #pragma once
 
 #include <array>
@@ -43,16 +44,21 @@ class EdgeWalk {
 
   // Checks the next edge not yet Valid, with at most max_checks more checks
   // (0: no limit). Pending: paused inside the edge (out of allowance), or the
-  // edge is free and marked Valid — call again for the next. Free: every edge
-  // of the path is Valid. Blocked: blocked_edge() is marked Invalid.
-  template <class RoadmapT>
-  SegmentState advance(RoadmapT& map, std::int64_t max_checks) noexcept {
+  // edge is free and marked Valid — call again for the next — or
+  // before_edge() said no. Free: every edge of the path is Valid. Blocked:
+  // blocked_edge() is marked Invalid. before_edge() -> bool is asked before
+  // an edge's first check (a caller's poll of its budget and cancel flag):
+  // false leaves the edge unchecked.
+  template <class RoadmapT, class BeforeEdge = bool (*)()>
+  SegmentState advance(RoadmapT& map, std::int64_t max_checks,
+                       BeforeEdge before_edge = []() noexcept { return true; }) noexcept {
     if (state_ != SegmentState::Pending) return state_;
     for (; at_ < count_; ++at_) {
       const EdgeId e = edges_[at_];
       if (map.edge_state(e) == EdgeState::Valid) continue;
       LocalPlanner<Validity, Distance> local(valid_, resolution_, distance_);
       if (!in_edge_) {
+        if (!before_edge()) return SegmentState::Pending;
         local.begin_segment(progress_, map.config((*path_)[at_]), map.config((*path_)[at_ + 1]), false);
         in_edge_ = true;
       }

@@ -13,7 +13,7 @@
 //   EdgeMode::Lazy   edges added unchecked; those along candidate paths are
 //                    checked one candidate at a time, coarse to fine over the
 //                    path (path_sweep.hpp, as FIND PATH) or edge by edge
-//                    (GraphSearch::lazy_astar) per params.lazy_order.
+//                    (edge_walk.hpp, as FIND PATH) per params.lazy_order.
 // Every prm_batch nodes, when start and goal share a component, search.
 // Stops: solved; node limit, sample limit or a full edge buffer (after one
 // last search); check budget; cancel. full_space.hpp gives the statuses.
@@ -29,6 +29,7 @@
 #include <limits>
 
 #include "handplan/config/capacities.hpp"
+#include "handplan/planner/edge_walk.hpp"
 #include "handplan/planner/full_space.hpp"
 #include "handplan/planner/local_planner.hpp"
 #include "handplan/planner/nearest.hpp"
@@ -82,7 +83,7 @@ class PrmPlanner {
   Status connect_node(NodeId n, const PlanRequest& request, Local& local, DimensionReport& rep) noexcept;
   // A search when start and goal share a component; *found says whether
   // node_path_ now holds a (verified) path.
-  Status search(NodeId start, NodeId goal, const PlanRequest& request, Local& local, bool* found) noexcept;
+  Status search(NodeId start, NodeId goal, const PlanRequest& request, bool* found) noexcept;
 
   ConfigChecker checker_;
   Map map_;
@@ -92,6 +93,7 @@ class PrmPlanner {
   DefaultNeighborList near_;
   DefaultNodePath node_path_;
   PathSweep<static_cast<std::size_t>(kPathCapacity), PollingValidity> sweep_;
+  EdgeWalk<static_cast<std::size_t>(kPathCapacity), CheckerValidity> walk_{CheckerValidity{nullptr}};
   std::array<std::int8_t, MaxEdges> edge_levels_{};  // per edge: bisection levels verified free (path_sweep.hpp)
 };
 
@@ -122,7 +124,7 @@ Status PrmPlanner<MaxNodes, MaxEdges>::connect_node(NodeId n, const PlanRequest&
 }
 
 template <int MaxNodes, int MaxEdges>
-Status PrmPlanner<MaxNodes, MaxEdges>::search(NodeId start, NodeId goal, const PlanRequest& request, Local& local,
+Status PrmPlanner<MaxNodes, MaxEdges>::search(NodeId start, NodeId goal, const PlanRequest& request,
                                               bool* found) noexcept {
   *found = false;
   if (!map_.same_component(start, goal)) return Status::Ok;
@@ -150,21 +152,26 @@ Status PrmPlanner<MaxNodes, MaxEdges>::search(NodeId start, NodeId goal, const P
     map_.rebuild_components();
     return Status::Ok;
   }
-  // Edge by edge: one candidate path per call, so that the budget and the
-  // cancel flag are polled between edges without the search running on after a stop.
-  auto edge_valid = [&](const DofVector& from, const DofVector& to) noexcept {
+  // Edge by edge (edge_walk.hpp, FIND PATH's walk): the budget and the cancel
+  // flag are polled before every edge, so that the search does not run on after a stop.
+  const auto poll = [&]() noexcept {
     stop = poll_stop(checker_, request);
-    return stop == Status::Ok && local.check_segment(from, to, false);
+    return stop == Status::Ok;
   };
+  walk_.set_validity(CheckerValidity{&checker_});
   for (;;) {
-    const SearchResult r = search_.lazy_astar(map_, start, goal, node_path_, edge_valid, 1);
-    if (stop != Status::Ok) return stop;  // the edge it refused is not really invalid: the run ends here
+    const SearchResult r = search_.astar(map_, start, goal, node_path_);
     if (r.status != Status::Ok) return r.status;
-    if (r.found) {
+    if (!r.found) break;  // no candidate left
+    walk_.begin(map_, node_path_, [this](NodeId n) noexcept { return search_.edge_into(n); },
+                request.params.edge_resolution);
+    SegmentState walked = SegmentState::Pending;
+    while (walked == SegmentState::Pending && stop == Status::Ok) walked = walk_.advance(map_, 0, poll);
+    if (stop != Status::Ok) return stop;
+    if (walked == SegmentState::Free) {
       *found = true;
       return Status::Ok;
     }
-    if (!r.round_limit) break;  // no candidate left
   }
   // Invalidated edges may have split the component: recompute, so that the
   // next batch searches only when a path may exist.
@@ -197,7 +204,7 @@ Status PrmPlanner<MaxNodes, MaxEdges>::plan(const PlanRequest& request, PlanResu
   map_.add_node(x_goal, 0, 0, &goal);
   bool found = false;
   st = connect_node(goal, request, local, rep);
-  if (st == Status::Ok) st = search(start, goal, request, local, &found);
+  if (st == Status::Ok) st = search(start, goal, request, &found);
 
   const int dims = checker_.space().dims();
   const std::int64_t max_samples = static_cast<std::int64_t>(p.max_trials) * limit;
@@ -212,7 +219,7 @@ Status PrmPlanner<MaxNodes, MaxEdges>::plan(const PlanRequest& request, PlanResu
       end = Status::NoPath;
     }
     if (end != Status::Ok) {
-      if (since_search > 0) st = search(start, goal, request, local, &found);
+      if (since_search > 0) st = search(start, goal, request, &found);
       if (st == Status::Ok && !found) st = end;
       break;
     }
@@ -227,13 +234,13 @@ Status PrmPlanner<MaxNodes, MaxEdges>::plan(const PlanRequest& request, PlanResu
     ++since_search;
     st = connect_node(n, request, local, rep);
     if (st == Status::CapacityExhausted) {  // the edge buffer is full
-      st = search(start, goal, request, local, &found);
+      st = search(start, goal, request, &found);
       if (st == Status::Ok && !found) st = Status::CapacityExhausted;
       break;
     }
     if (st == Status::Ok && since_search >= p.prm_batch) {
       since_search = 0;
-      st = search(start, goal, request, local, &found);
+      st = search(start, goal, request, &found);
     }
   }
 
