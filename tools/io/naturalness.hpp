@@ -1,4 +1,4 @@
-// Naturalness of a path (issue 6, part 5): how far the hand postures stray
+// Naturalness of a path: how far the hand postures stray
 // from the plane of the first two principal motion directions. The paper's
 // claim is that PMD paths move the hand through human-like postures; the
 // measure is the distance of the glove coordinates g (H normalized glove
