@@ -1,5 +1,5 @@
 // Hostile and careless input to the handplan command and handplan-controller
-// (issue 17): every case exits with the documented code (docs/FORMATS.md:
+// (docs/FUZZING.md): every case exits with the documented code (docs/FORMATS.md:
 // 2 bad input, 3 a capacity) and a message naming the file, the key and the
 // reason; nothing crashes, hangs, wraps, clamps or silently changes the plan.
 #include <doctest/doctest.h>
