@@ -3,6 +3,7 @@
 // the local planner (the same order, not resumable) on seeded random roadmaps.
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cstring>
 #include <memory>
 #include <vector>
@@ -64,7 +65,9 @@ void random_roadmap(Rng& rng, TestMap& map, int nodes, int edges) {
 
 TEST_CASE("the edge walk checks lazy_astar's points in lazy_astar's order, however it is paused") {
   using namespace walk_test;
-  const int cases = test::sweep_count(200);
+  // At least 50 cases whatever the sweep count: the outcome checks at the end
+  // need both a found and an unfound path among them.
+  const int cases = std::max(50, test::sweep_count(200));
   Rng rng(test::sweep_seed(67));
   auto map = std::make_unique<TestMap>();
   auto ref_map = std::make_unique<TestMap>();

@@ -8,8 +8,9 @@
 // The pins hold on x86-64 only: another ISA may round the last bits of a
 // plan differently (docs/CROSS.md), so the test skips there. On x86-64 the
 // batched checker's AVX and SSE2 paths give the scalar path's verdicts, so
-// the plans do not depend on the CPU. The sweep count reduces the seeds
-// (seeds 1..min(10, N)) for the sanitizer runs.
+// the plans do not depend on the CPU. The sweep count N reduces the seeds
+// to 1..N/10 (at least 1, at most 10; the default N = 100 takes all 10), so
+// the sanitizer runs (N = 10) plan one seed per scene and planner.
 #include <doctest/doctest.h>
 
 #include <algorithm>
@@ -120,7 +121,7 @@ std::map<Key, Pin> read_pins(const std::string& path) {
   return out;
 }
 
-// The pins of one planner: every committed scene, seeds 1..min(10, sweep count).
+// The pins of one planner: every committed scene, seeds 1..sweep count / 10.
 void check_pins(const std::string& planner) {
   const std::vector<std::string> scene_files = scenes();
   REQUIRE(scene_files.size() >= 10);
@@ -137,7 +138,7 @@ void check_pins(const std::string& planner) {
     CHECK_MESSAGE(std::find(scene_files.begin(), scene_files.end(), file) != scene_files.end(),
                   file << " is pinned but not committed: run tools/dev/pin_plans.sh");
   }
-  const int seeds = std::min(kSeeds, test::sweep_count(kSeeds));
+  const int seeds = std::max(1, std::min(kSeeds, test::sweep_count(10 * kSeeds) / 10));
   int compared = 0, mismatches = 0;
   for (const std::string& file : scene_files) {
     const io::ScenarioFile s = io::load_scenario(test::source_dir() + "/" + file);
