@@ -82,6 +82,20 @@ if(HANDPLAN_BUILD_TOOLS)
     add_dependencies(handplan_tests_import handplan)
   endif()
   handplan_test_suite(sil LIBS handplan::sim handplan::planner handplan_io handplan_sil_rig LABELS sil)
+  # The firmware's SIL tests once more against the connect-only library (the
+  # MCU board's build, handplan::firmware_api_connect_only): the same plan ->
+  # execute sweep, the same misuse and no-heap checks, and FIND PATH refused.
+  if(NOT CMAKE_CROSSCOMPILING)
+    set(_t handplan_tests_firmware_connect_only)
+    add_executable(${_t} sil/test_firmware.cpp ${PROJECT_SOURCE_DIR}/tools/controller/sil_rig.cpp)
+    target_include_directories(${_t} PRIVATE ${PROJECT_SOURCE_DIR}/tools/controller)
+    target_compile_definitions(${_t} PRIVATE HANDPLAN_TEST_FIRMWARE_CONNECT_ONLY=1)
+    target_link_libraries(${_t} PRIVATE "$<LINK_LIBRARY:WHOLE_ARCHIVE,handplan_test_support>"
+      handplan_io handplan::firmware_api_connect_only handplan::sim)
+    handplan_strict_warnings(${_t})
+    doctest_discover_tests(${_t} TEST_PREFIX "connect_only: " PROPERTIES LABELS "sil;firmware_connect_only"
+                           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  endif()
 endif()
 add_subdirectory(c_api)
 # Host-only tests run by interpreters (none in cross or sanitizer builds): the

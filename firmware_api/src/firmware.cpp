@@ -29,12 +29,29 @@ constexpr int kWaypoints = kFirmwarePathWaypoints;
 constexpr int kConnectNodesFw = kFirmwareConnectNodes;
 static_assert(kWaypoints >= 2 && kWaypoints <= kPathCapacity, "a path holds at most kPathCapacity waypoints");
 
+// The planners this library is built with. The full library has both; the
+// one built with HANDPLAN_FIRMWARE_FIND_PATH=0 (firmware_api_connect_only) has
+// only the default, PMD-Connect, so that FIND PATH's roadmap is not in its
+// context: that is the build that fits a 512 KiB part (docs/FIRMWARE.md).
+#ifndef HANDPLAN_FIRMWARE_FIND_PATH
+#define HANDPLAN_FIRMWARE_FIND_PATH 1
+#endif
+constexpr bool kWithFindPath = HANDPLAN_FIRMWARE_FIND_PATH != 0;
+
+constexpr bool planner_built(int which) noexcept {
+  return which == HANDPLAN_PLANNER_PMD_CONNECT || (kWithFindPath && which == HANDPLAN_PLANNER_PMD);
+}
+
 // The configuration's planner, constructed in place at init in one slot the
-// size of the larger of the two (only one is ever used by a context).
+// size of the larger of the built ones (only one is ever used by a context).
 class Planner {
  public:
-  using Pmd = PmdPlanner<kNodes, kEdges>;
   using Connect = PmdConnectPlanner<kConnectNodesFw>;
+#if HANDPLAN_FIRMWARE_FIND_PATH
+  using Pmd = PmdPlanner<kNodes, kEdges>;
+#else
+  using Pmd = Connect;  // never constructed: pmd() is always null
+#endif
 
   Planner() = default;
   Planner(const Planner&) = delete;
@@ -43,15 +60,10 @@ class Planner {
 
   Status init(int which, const RobotModel* robot, const Scene* scene) noexcept {
     destroy();
-    if (which == HANDPLAN_PLANNER_PMD) {
-      which_ = which;
-      return (new (storage_) Pmd())->init(robot, scene);
-    }
-    if (which == HANDPLAN_PLANNER_PMD_CONNECT) {
-      which_ = which;
-      return (new (storage_) Connect())->init(robot, scene);
-    }
-    return Status::InvalidArgument;
+    if (!planner_built(which)) return Status::InvalidArgument;
+    which_ = which;
+    if (which == HANDPLAN_PLANNER_PMD) return (new (storage_) Pmd())->init(robot, scene);
+    return (new (storage_) Connect())->init(robot, scene);
   }
   Status set_scene(const Scene* scene) noexcept { return pmd() ? pmd()->set_scene(scene) : connect()->set_scene(scene); }
   ConfigChecker& checker() noexcept { return pmd() ? pmd()->checker() : connect()->checker(); }
@@ -66,21 +78,19 @@ class Planner {
  private:
   static constexpr std::size_t kSize = sizeof(Pmd) > sizeof(Connect) ? sizeof(Pmd) : sizeof(Connect);
   static constexpr std::size_t kAlign = alignof(Pmd) > alignof(Connect) ? alignof(Pmd) : alignof(Connect);
+  bool is_pmd() const noexcept { return kWithFindPath && which_ == HANDPLAN_PLANNER_PMD; }
   // Through void*: storage_ is aligned for both (alignas below), which a
   // reinterpret_cast from unsigned char* cannot tell -Wcast-align on armhf.
-  Pmd* pmd() noexcept {
-    return which_ == HANDPLAN_PLANNER_PMD ? std::launder(static_cast<Pmd*>(static_cast<void*>(storage_))) : nullptr;
-  }
+  Pmd* pmd() noexcept { return is_pmd() ? std::launder(static_cast<Pmd*>(static_cast<void*>(storage_))) : nullptr; }
   const Pmd* pmd() const noexcept {
-    return which_ == HANDPLAN_PLANNER_PMD ? std::launder(static_cast<const Pmd*>(static_cast<const void*>(storage_)))
-                                          : nullptr;
+    return is_pmd() ? std::launder(static_cast<const Pmd*>(static_cast<const void*>(storage_))) : nullptr;
   }
   Connect* connect() noexcept { return std::launder(static_cast<Connect*>(static_cast<void*>(storage_))); }
   const Connect* connect() const noexcept {
     return std::launder(static_cast<const Connect*>(static_cast<const void*>(storage_)));
   }
   void destroy() noexcept {
-    if (which_ == HANDPLAN_PLANNER_PMD) pmd()->~Pmd();
+    if (is_pmd()) pmd()->~Pmd();
     if (which_ == HANDPLAN_PLANNER_PMD_CONNECT) connect()->~Connect();
     which_ = -1;
   }
@@ -109,8 +119,7 @@ struct Context {
   int dofs = 0;
 
   // ---- scene ----
-  Scene scene;
-  Scene staging;  // a new scene is validated here first: on error the old one stays
+  Scene scene;  // a new scene is validated in full before it is written here
 
   // ---- planning ----
   Planner planner;
@@ -310,69 +319,93 @@ Status store_path(Context& c) noexcept {
   return Status::Ok;
 }
 
-// Scene conversion, into `out` (validated; out is garbage on error).
+// Why a C obstacle cannot enter the scene, checked before anything is written
+// so that a rejected scene leaves the old one in place.
+Status check_obstacle(const handplan_obstacle& o) noexcept {
+  switch (o.type) {
+    case HANDPLAN_SHAPE_SPHERE:
+      if (!finite_positive(o.radius)) return Status::InvalidArgument;
+      break;
+    case HANDPLAN_SHAPE_CAPSULE:
+    case HANDPLAN_SHAPE_CYLINDER:
+      if (!finite_positive(o.radius) || !finite_positive(o.half_length)) return Status::InvalidArgument;
+      break;
+    case HANDPLAN_SHAPE_BOX:
+      for (int k = 0; k < 3; ++k) {
+        if (!finite_positive(o.half_extents[k])) return Status::InvalidArgument;
+      }
+      break;
+    case HANDPLAN_SHAPE_CONVEX:
+      if (o.vertices == nullptr || o.vertex_count < 4) return Status::InvalidArgument;
+      if (o.vertex_count > kMaxHullVertices) return Status::CapacityExhausted;
+      for (int i = 0; i < 3 * o.vertex_count; ++i) {
+        if (!std::isfinite(o.vertices[i])) return Status::InvalidArgument;
+      }
+      break;
+    default:
+      return Status::InvalidArgument;
+  }
+  Mat3 r;
+  for (int row = 0; row < 3; ++row) {
+    if (!std::isfinite(o.position[row])) return Status::InvalidArgument;
+    for (int col = 0; col < 3; ++col) {
+      const double x = o.rotation[3 * row + col];
+      if (!std::isfinite(x)) return Status::InvalidArgument;
+      r(row, col) = x;
+    }
+  }
+  if (!(r.transpose() * r).isApprox(Mat3::Identity(), 1e-6) || !(std::fabs(r.determinant() - 1.0) < 1e-6)) {
+    return Status::InvalidArgument;
+  }
+  return Status::Ok;
+}
+
+// A checked C obstacle as the checker's obstacle.
+void convert_obstacle(const handplan_obstacle& o, Obstacle& dst) noexcept {
+  dst = Obstacle{};
+  dst.name.assign(o.name != nullptr ? o.name : "");
+  Shape& s = dst.shape;
+  switch (o.type) {
+    case HANDPLAN_SHAPE_SPHERE:
+      s.type = ShapeType::Sphere;
+      s.radius = o.radius;
+      break;
+    case HANDPLAN_SHAPE_CAPSULE:
+    case HANDPLAN_SHAPE_CYLINDER:
+      s.type = o.type == HANDPLAN_SHAPE_CAPSULE ? ShapeType::Capsule : ShapeType::Cylinder;
+      s.radius = o.radius;
+      s.half_length = o.half_length;
+      break;
+    case HANDPLAN_SHAPE_BOX:
+      s.type = ShapeType::Box;
+      for (int k = 0; k < 3; ++k) s.half_extents[k] = o.half_extents[k];
+      break;
+    default:  // HANDPLAN_SHAPE_CONVEX (check_obstacle refused the rest)
+      s.type = ShapeType::Convex;
+      s.vertex_count = o.vertex_count;
+      for (int v = 0; v < o.vertex_count; ++v) {
+        for (int k = 0; k < 3; ++k) s.vertices[static_cast<std::size_t>(v)][k] = o.vertices[3 * v + k];
+      }
+      break;
+  }
+  for (int row = 0; row < 3; ++row) {
+    s.local.t[row] = o.position[row];
+    for (int col = 0; col < 3; ++col) s.local.R(row, col) = o.rotation[3 * row + col];
+  }
+  finalize_shape(s);
+}
+
+// The C obstacles into `out`: all of them checked first, so that on an error
+// `out` is untouched (no staging copy of the scene is needed).
 Status convert_scene(const handplan_obstacle* obstacles, int count, int capacity, Scene& out) noexcept {
   if (count < 0 || (count > 0 && obstacles == nullptr)) return Status::InvalidArgument;
   if (count > capacity) return Status::CapacityExhausted;
-  out.count = count;
   for (int i = 0; i < count; ++i) {
-    const handplan_obstacle& o = obstacles[i];
-    Obstacle& dst = out.obstacles[static_cast<std::size_t>(i)];
-    dst = Obstacle{};
-    dst.name.assign(o.name != nullptr ? o.name : "");
-    Shape& s = dst.shape;
-    switch (o.type) {
-      case HANDPLAN_SHAPE_SPHERE:
-        if (!finite_positive(o.radius)) return Status::InvalidArgument;
-        s.type = ShapeType::Sphere;
-        s.radius = o.radius;
-        break;
-      case HANDPLAN_SHAPE_CAPSULE:
-      case HANDPLAN_SHAPE_CYLINDER:
-        if (!finite_positive(o.radius) || !finite_positive(o.half_length)) return Status::InvalidArgument;
-        s.type = o.type == HANDPLAN_SHAPE_CAPSULE ? ShapeType::Capsule : ShapeType::Cylinder;
-        s.radius = o.radius;
-        s.half_length = o.half_length;
-        break;
-      case HANDPLAN_SHAPE_BOX:
-        for (int k = 0; k < 3; ++k) {
-          if (!finite_positive(o.half_extents[k])) return Status::InvalidArgument;
-          s.half_extents[k] = o.half_extents[k];
-        }
-        s.type = ShapeType::Box;
-        break;
-      case HANDPLAN_SHAPE_CONVEX:
-        if (o.vertices == nullptr || o.vertex_count < 4) return Status::InvalidArgument;
-        if (o.vertex_count > kMaxHullVertices) return Status::CapacityExhausted;
-        s.type = ShapeType::Convex;
-        s.vertex_count = o.vertex_count;
-        for (int v = 0; v < o.vertex_count; ++v) {
-          for (int k = 0; k < 3; ++k) {
-            const double x = o.vertices[3 * v + k];
-            if (!std::isfinite(x)) return Status::InvalidArgument;
-            s.vertices[static_cast<std::size_t>(v)][k] = x;
-          }
-        }
-        break;
-      default:
-        return Status::InvalidArgument;
-    }
-    Mat3 r;
-    for (int row = 0; row < 3; ++row) {
-      if (!std::isfinite(o.position[row])) return Status::InvalidArgument;
-      s.local.t[row] = o.position[row];
-      for (int col = 0; col < 3; ++col) {
-        const double x = o.rotation[3 * row + col];
-        if (!std::isfinite(x)) return Status::InvalidArgument;
-        r(row, col) = x;
-      }
-    }
-    if (!(r.transpose() * r).isApprox(Mat3::Identity(), 1e-6) || !(std::fabs(r.determinant() - 1.0) < 1e-6)) {
-      return Status::InvalidArgument;
-    }
-    s.local.R = r;
-    finalize_shape(s);
+    const Status st = check_obstacle(obstacles[i]);
+    if (st != Status::Ok) return st;
   }
+  out.count = count;
+  for (int i = 0; i < count; ++i) convert_obstacle(obstacles[i], out.obstacles[static_cast<std::size_t>(i)]);
   return Status::Ok;
 }
 
@@ -389,7 +422,7 @@ Status validate_config(const handplan_config& cfg) noexcept {
     return Status::InvalidArgument;
   }
   if (cfg.max_velocity == nullptr || cfg.max_acceleration == nullptr) return Status::InvalidArgument;
-  if (cfg.planner != HANDPLAN_PLANNER_PMD && cfg.planner != HANDPLAN_PLANNER_PMD_CONNECT) return Status::InvalidArgument;
+  if (!planner_built(cfg.planner)) return Status::InvalidArgument;
   for (int i = 0; i < cfg.limit_count; ++i) {
     if (!finite_positive(cfg.max_velocity[i]) || !finite_positive(cfg.max_acceleration[i])) {
       return Status::InvalidArgument;
@@ -496,6 +529,8 @@ void handplan_default_config(handplan_config* config) {
   config->planner = HANDPLAN_PLANNER_PMD_CONNECT;
 }
 
+int handplan_planner_built(int planner) { return handplan::firmware::planner_built(planner) ? 1 : 0; }
+
 handplan_status handplan_build_capacities(handplan_capacities* out) {
   if (out == nullptr) return HANDPLAN_ERR_INVALID_ARGUMENT;
   out->max_roadmap_nodes = handplan::firmware::kNodes;
@@ -581,9 +616,8 @@ handplan_status handplan_set_scene(const handplan_obstacle* obstacles, int count
   if (g_ctx == nullptr) return HANDPLAN_ERR_NOT_INITIALIZED;
   Context& c = *g_ctx;
   if (c.state != HANDPLAN_STATE_IDLE || c.planner.in_progress()) return HANDPLAN_ERR_BUSY;
-  const Status st = convert_scene(obstacles, count, c.max_obstacles, c.staging);
+  const Status st = convert_scene(obstacles, count, c.max_obstacles, c.scene);
   if (st != Status::Ok) return to_c(st);
-  c.scene = c.staging;
   const Status bound = c.planner.set_scene(&c.scene);
   if (bound != Status::Ok) return to_c(bound);
   // A solved path was planned in the old scene: it is no longer valid.

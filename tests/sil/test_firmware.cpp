@@ -36,6 +36,14 @@ struct FirmwareSession {
   ~FirmwareSession() { handplan_shutdown(); }
 };
 
+// The suite runs against both firmware libraries (tests/CMakeLists.txt): the
+// full one, and the connect-only one of the MCU board (no FIND PATH).
+#ifndef HANDPLAN_TEST_FIRMWARE_CONNECT_ONLY
+constexpr bool kFullLibrary = true;
+#else
+constexpr bool kFullLibrary = false;
+#endif
+
 constexpr std::int64_t kPlanBudget = 40;  // checks per plan step, as the controller
 
 // One control period: the firmware's tick, then the devices move.
@@ -219,6 +227,10 @@ std::int64_t execute_and_inject(SilRig& rig, sim::FaultInjection f, int after) {
 }  // namespace
 
 TEST_CASE("firmware: every injected fault ends in a controlled stop with its own code and no contact") {
+  if (!kFullLibrary) {
+    MESSAGE("the injection schedule is set on FIND PATH's path, which the connect-only library does not plan");
+    return;
+  }
   const FaultCase cases[] = {
       {"comm_loss", sim::FaultKind::CommLoss, sim::Device::Arm, HANDPLAN_FAULT_COMM_LOST, 14},
       {"stuck_joint", sim::FaultKind::StuckJoint, sim::Device::Arm, HANDPLAN_FAULT_FOLLOWING_ERROR, 300},
@@ -408,6 +420,10 @@ TEST_CASE("firmware: bad use of the API returns a status and never crashes") {
   CHECK(handplan_tick() == HANDPLAN_ERR_NOT_INITIALIZED);  // none of those initialized it
 
   // FIND PATH below: its j facts tell the scene that is planned in.
+  if (!kFullLibrary) {
+    MESSAGE("the rest of this case plans with FIND PATH, which the connect-only library does not have");
+    return;
+  }
   handplan_config pmd = good;
   pmd.planner = HANDPLAN_PLANNER_PMD;
   FirmwareSession session;
@@ -512,6 +528,10 @@ TEST_CASE("firmware: the configuration's planner, FIND PATH reports a detour sce
   CHECK(std::string(handplan_planner_name(HANDPLAN_PLANNER_PMD_CONNECT)) == "pmd-connect");
   CHECK(std::string(handplan_planner_name(HANDPLAN_PLANNER_PMD)) == "pmd");
   CHECK(std::string(handplan_planner_name(9)) == "unknown_planner");
+  CHECK(handplan_planner_built(HANDPLAN_PLANNER_PMD_CONNECT) == 1);
+  CHECK(handplan_planner_built(HANDPLAN_PLANNER_PMD) == (kFullLibrary ? 1 : 0));
+  CHECK(handplan_planner_built(9) == 0);
+  CHECK(handplan_planner_built(-1) == 0);
   handplan_shutdown();
   for (int planner : {HANDPLAN_PLANNER_PMD, HANDPLAN_PLANNER_PMD_CONNECT}) {
     CAPTURE(planner);
@@ -521,6 +541,13 @@ TEST_CASE("firmware: the configuration's planner, FIND PATH reports a detour sce
     FirmwareSession session;
     handplan_config c = rig.config();
     c.planner = planner;
+    if (!handplan_planner_built(planner)) {
+      // The connect-only library refuses FIND PATH and keeps no context.
+      CHECK(handplan_init(&c) == HANDPLAN_ERR_INVALID_ARGUMENT);
+      const handplan_plan_request request = rig.request(1);
+      CHECK(handplan_plan_begin(&request) == HANDPLAN_ERR_NOT_INITIALIZED);
+      continue;
+    }
     start_firmware(rig, &c);
     const handplan_status st = plan_in_loop(rig, 1);
     handplan_plan_info plan;
@@ -538,6 +565,56 @@ TEST_CASE("firmware: the configuration's planner, FIND PATH reports a detour sce
     }
     handplan_shutdown();
   }
+}
+
+TEST_CASE("firmware: a rejected scene leaves the planned-in scene as it was") {
+  RigOptions opt;
+  opt.scenario = scenario_path("iros09-scenario1");
+  SilRig rig(opt);
+  FirmwareSession session;
+  start_firmware(rig);
+  const auto plan_path = [&rig]() {
+    REQUIRE(plan_in_loop(rig, 1) == HANDPLAN_OK);
+    handplan_plan_info plan;
+    REQUIRE(handplan_get_plan_info(&plan) == HANDPLAN_OK);
+    std::vector<double> path(static_cast<std::size_t>(plan.waypoint_count * plan.dof_count));
+    int count = 0;
+    REQUIRE(handplan_get_path(path.data(), plan.waypoint_count, &count) == HANDPLAN_OK);
+    return path;
+  };
+  const std::vector<double> before = plan_path();
+  // The first obstacle valid (a sphere engulfing the robot, where the first
+  // obstacle is), the last one broken. Had the first been written before the
+  // last was checked, the checker's narrow phase would meet the sphere
+  // wherever the old obstacle's bounds let a pair through, and the plan
+  // would change.
+  std::vector<handplan_obstacle> broken = rig.obstacles();
+  REQUIRE(broken.size() >= 2);
+  broken.front().type = HANDPLAN_SHAPE_SPHERE;
+  broken.front().radius = 10.0;
+  for (const char* fault : {"rotation", "radius", "vertex"}) {
+    CAPTURE(fault);
+    std::vector<handplan_obstacle> scene = broken;
+    handplan_obstacle& last = scene.back();
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    const double hull[12] = {0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, nan};
+    if (std::string(fault) == "rotation") last.rotation[0] = 2.0;
+    if (std::string(fault) == "radius") {
+      last.type = HANDPLAN_SHAPE_SPHERE;
+      last.radius = -1.0;
+    }
+    if (std::string(fault) == "vertex") {
+      last.type = HANDPLAN_SHAPE_CONVEX;
+      last.vertices = hull;
+      last.vertex_count = 4;
+    }
+    CHECK(handplan_set_scene(scene.data(), static_cast<int>(scene.size())) == HANDPLAN_ERR_INVALID_ARGUMENT);
+    CHECK(plan_path() == before);
+  }
+  // The engulfing obstacle itself is accepted, and then the start collides.
+  REQUIRE(handplan_set_scene(broken.data(), 1) == HANDPLAN_OK);
+  const handplan_plan_request request = rig.request(1);
+  CHECK(handplan_plan_begin(&request) == HANDPLAN_ERR_START_IN_COLLISION);
 }
 
 TEST_CASE("firmware: a path whose start is not where the robot is is refused") {

@@ -193,19 +193,16 @@ step_firmware() {
   cmake --build "$dir" -j "$jobs"
   echo "cross: handplan_mps2_an500.elf"
   arm-none-eabi-size -A "$boards/handplan_mps2_an500.elf" | grep -E '^\.(text|data|bss|bss\.sil_mock|stack|vectors|init_array) '
-  # The mock-free image linked for the STM32H743 (stm32h743.ld): its link
-  # fails when the image does not fit the part. Reported, not a failure, while
-  # the image's RAM is above the part's 512 KiB (docs/FIRMWARE.md).
-  stamp "firmware: mock-free size check (STM32H743: 512 KiB AXI SRAM, 2 MiB flash)"
-  local fit_log=$out/stm32h743-link.txt
-  mkdir -p "$out"
-  if cmake --build "$dir" -j "$jobs" --target handplan_stm32h743_size_check >"$fit_log" 2>&1; then
-    echo "cross: the mock-free image fits the STM32H743:"
-    arm-none-eabi-size -A "$boards/handplan_stm32h743_size_check.elf" | grep -E '^\.(text|data|bss|bss\.sil_mock|stack) '
-  else
-    echo "cross: the mock-free image does NOT fit the STM32H743 (the link's words):"
-    grep -E "will not fit|overflowed|error:" "$fit_log" || tail -n 20 "$fit_log"
-  fi
+  # The mock-free image linked for the STM32H743 (stm32h743.ld) is part of the
+  # build above: its link fails the build when the image does not fit the part.
+  echo "cross: handplan_stm32h743_size_check.elf (the mock-free image for the STM32H743's 512 KiB AXI SRAM):"
+  arm-none-eabi-size -A "$boards/handplan_stm32h743_size_check.elf" | grep -E '^\.(text|data|bss|bss\.sil_mock|stack) '
+  local used
+  used=$(arm-none-eabi-size -A "$boards/handplan_stm32h743_size_check.elf" |
+    awk '$1 == ".data" || $1 == ".bss" || $1 == ".stack" { s += $2 } END { print s }')
+  echo "cross: mock-free RAM (.data + .bss + .stack) $used of 524288 B"
+  echo "cross: handplan_mps2_an500_pmd.elf (FIND PATH's roadmap in the context)"
+  arm-none-eabi-size -A "$boards/handplan_mps2_an500_pmd.elf" | grep -E '^\.(text|data|bss|bss\.sil_mock|stack) '
 
   run_planner_image "$boards/handplan_mps2_an500.elf" config/scenarios/iros09-scenario1.json "$out"
   run_planner_image "$boards/handplan_mps2_an500_scenario2.elf" config/scenarios/iros09-scenario2.json "$out/scenario2"

@@ -102,38 +102,44 @@ function(handplan_board_image target)
   add_custom_command(TARGET ${target} POST_BUILD COMMAND "${HANDPLAN_ARM_SIZE}" "$<TARGET_FILE:${target}>" VERBATIM)
 endfunction()
 
-# handplan_planner_image(<target> <generated dir> <devices source> [LINKER_SCRIPT <file>]):
-# the embedded scenario planned through the C firmware API on the devices.
+# handplan_planner_image(<target> <generated dir> <devices source> [FIRMWARE <library>]
+#                        [LINKER_SCRIPT <file>]): the embedded scenario planned through the C
+# firmware API on the devices; the API is handplan::firmware_api_connect_only (the default
+# planner only) unless FIRMWARE names another.
 function(handplan_planner_image target gen_dir devices)
-  handplan_board_image(${target} ${ARGN}
+  cmake_parse_arguments(PARSE_ARGV 3 _pi "" "FIRMWARE" "")
+  set(_fw handplan::firmware_api_connect_only)
+  if(_pi_FIRMWARE)
+    set(_fw ${_pi_FIRMWARE})
+  endif()
+  handplan_board_image(${target} ${_pi_UNPARSED_ARGUMENTS}
     decimal.cpp json_writer.cpp plan_json.cpp image_app.cpp ${devices} main.cpp "${gen_dir}/embedded_scenario.cpp")
   target_include_directories(${target} PRIVATE "${gen_dir}")
   target_compile_definitions(${target} PRIVATE HANDPLAN_IMAGE_STEP_BUDGET=${HANDPLAN_FIRMWARE_STEP_BUDGET})
-  target_link_libraries(${target} PRIVATE handplan::firmware_api handplan::planner)
+  target_link_libraries(${target} PRIVATE ${_fw} handplan::planner)
 endfunction()
 
-# The planner images: scenario 1 and 2 on the SIL mock devices.
+# The planner images: scenario 1 and 2 with the default planner (PMD-Connect)
+# on the SIL mock devices.
 handplan_planner_image(handplan_mps2_an500 "${_hp_gen_dir}" mock_devices.cpp)
 target_link_libraries(handplan_mps2_an500 PRIVATE handplan::sim)
 handplan_planner_image(handplan_mps2_an500_scenario2 "${_hp_gen_dir2}" mock_devices.cpp)
 target_link_libraries(handplan_mps2_an500_scenario2 PRIVATE handplan::sim)
-# The same two with FIND PATH (HANDPLAN_PLANNER_PMD) for its figures.
-handplan_planner_image(handplan_mps2_an500_pmd "${_hp_gen_dir}" mock_devices.cpp)
-handplan_planner_image(handplan_mps2_an500_scenario2_pmd "${_hp_gen_dir2}" mock_devices.cpp)
+# The same two with FIND PATH (HANDPLAN_PLANNER_PMD) for its figures: the full
+# firmware library, whose context holds FIND PATH's roadmap.
+handplan_planner_image(handplan_mps2_an500_pmd "${_hp_gen_dir}" mock_devices.cpp FIRMWARE handplan::firmware_api)
+handplan_planner_image(handplan_mps2_an500_scenario2_pmd "${_hp_gen_dir2}" mock_devices.cpp
+  FIRMWARE handplan::firmware_api)
 foreach(_img handplan_mps2_an500_pmd handplan_mps2_an500_scenario2_pmd)
   target_link_libraries(${_img} PRIVATE handplan::sim)
   target_compile_definitions(${_img} PRIVATE HANDPLAN_IMAGE_PLANNER=HANDPLAN_PLANNER_PMD)
 endforeach()
 
-# The mock-free size check: the same planner image with the board stub in
+# The mock-free size check: the default planner image with the board stub in
 # place of the SIL mock, linked for a real part's memory map (stm32h743.ld);
-# the link fails when it does not fit. Built, not run; not part of `all`
-# while the image does not fit the part (docs/FIRMWARE.md, "The image on a
-# microcontroller"): run_cross.sh builds it in a step of its own and reports
-# the overflow.
+# the link fails when it does not fit, so the build fails. Built, not run.
 handplan_planner_image(handplan_stm32h743_size_check "${_hp_gen_dir}" stub_devices.cpp
   LINKER_SCRIPT "${CMAKE_CURRENT_SOURCE_DIR}/stm32h743.ld")
-set_target_properties(handplan_stm32h743_size_check PROPERTIES EXCLUDE_FROM_ALL ON)
 
 # The libm probe: newlib's sin, cos and pow on a seeded input stream, for the
 # host to compare with its own (tools/cross/libm_diff.cpp).

@@ -74,6 +74,12 @@ typedef enum handplan_planner {
 /* "pmd-connect", "pmd" (the `handplan plan --planner` names; "unknown_planner"
  * for another value). A static string. */
 const char* handplan_planner_name(int planner);
+/* 1 if this library plans with `planner`, else 0. The full library
+ * (handplan::firmware_api) has both planners; handplan::firmware_api_connect_only
+ * has only HANDPLAN_PLANNER_PMD_CONNECT (no FIND PATH roadmap in its context:
+ * the build for a 512 KiB part), and its init refuses HANDPLAN_PLANNER_PMD with
+ * HANDPLAN_ERR_INVALID_ARGUMENT. */
+int handplan_planner_built(int planner);
 
 typedef struct handplan_config {
   int abi_version;                 /* HANDPLAN_ABI_VERSION */
