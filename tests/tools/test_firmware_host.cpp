@@ -445,6 +445,17 @@ TEST_CASE("firmware image's run on this machine: through the C API on the mock d
     w.end_object();
     CHECK_FALSE(w.failed());
   }
+  // The image then executes the path on the mock at 1 kHz, timing every tick.
+  ticks = 0;
+  const board::ExecuteRun exec = board::execute_embedded(60000, [] { return static_cast<std::uint64_t>(++*tick_counter); });
+  CHECK(exec.status == HANDPLAN_OK);
+  CHECK(exec.goal_reached);
+  CHECK_FALSE(exec.contact);
+  CHECK(exec.trajectory_duration > 0.0);
+  CHECK(std::abs(exec.cycles - exec.trajectory_duration / 1e-3) < 50.0);  // the mock settles within a few ticks
+  CHECK(exec.execute_ticks == 1);
+  CHECK(exec.max_tick_ticks == 1);
+  CHECK(ticks == 2 * (exec.cycles + 1));
   board::finish_embedded();
   const nlohmann::json fw = nlohmann::json::parse(text);
   // What the C API does not report is left out; everything else is the CLI's.

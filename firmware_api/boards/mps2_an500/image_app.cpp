@@ -128,6 +128,33 @@ ImageRun plan_embedded(std::int64_t step_budget, TickSource ticks) noexcept {
   return run;
 }
 
+ExecuteRun execute_embedded(int max_cycles, TickSource ticks) noexcept {
+  ExecuteRun run;
+  std::uint64_t t0 = now(ticks);
+  run.status = handplan_execute();
+  std::uint64_t t1 = now(ticks);
+  run.execute_ticks = t1 - t0;
+  if (run.status != HANDPLAN_OK) return run;
+  handplan_execution_info info;
+  if (handplan_get_execution(&info) == HANDPLAN_OK) run.trajectory_duration = info.trajectory_duration;
+  while (run.cycles < max_cycles) {
+    t0 = now(ticks);
+    run.status = handplan_tick();
+    t1 = now(ticks);
+    ++run.cycles;
+    run.tick_ticks += t1 - t0;
+    if (t1 - t0 > run.max_tick_ticks) run.max_tick_ticks = t1 - t0;
+    if (!step_devices()) run.contact = true;
+    if (handplan_get_execution(&info) != HANDPLAN_OK) break;
+    if (info.state == HANDPLAN_STATE_FAULTED) break;
+    if (info.state == HANDPLAN_STATE_IDLE && run.status != HANDPLAN_IN_PROGRESS) {
+      run.goal_reached = info.goal_reached != 0;
+      break;
+    }
+  }
+  return run;
+}
+
 const double* image_path() noexcept { return g_path; }
 
 void write_image_result(JsonWriter& w, const ImageRun& run, double time_us) noexcept {

@@ -34,10 +34,25 @@ struct ImageRun {
   int steps = 0;                     // plan_step calls
 };
 
-// Builds the robot and the mock devices, handplan_init, handplan_set_scene,
+// Builds the robot and the devices, handplan_init, handplan_set_scene,
 // then handplan_plan_begin and handplan_plan_step(step_budget) until the query
 // ends, timing each call with `ticks` (may be null).
 ImageRun plan_embedded(std::int64_t step_budget, TickSource ticks) noexcept;
+
+// The solved path executed on the devices: handplan_execute, then
+// handplan_tick and one period of the devices until the execution ends at
+// rest (or max_cycles pass), each firmware call timed with `ticks`.
+struct ExecuteRun {
+  handplan_status status = HANDPLAN_ERR_NO_PLAN;  // execute's if it failed, else the last tick's
+  bool goal_reached = false;
+  bool contact = false;                // the devices reported contact with the scene
+  int cycles = 0;                      // ticks called
+  double trajectory_duration = 0.0;    // s
+  std::uint64_t execute_ticks = 0;     // handplan_execute (the trajectory's time parameterisation)
+  std::uint64_t max_tick_ticks = 0;    // the longest handplan_tick
+  std::uint64_t tick_ticks = 0;        // every handplan_tick
+};
+ExecuteRun execute_embedded(int max_cycles, TickSource ticks) noexcept;
 
 // The result object's members, like `handplan plan --json` (what the C API
 // reports: no box_grown, smoothed or diagnostics).

@@ -17,4 +17,9 @@ namespace handplan::board {
 Status make_devices(const RobotModel& robot, const double* start, int dof_count, hal::RobotHal* hal,
                     double* period, const char** failed) noexcept;
 
+// One control period of the devices after a tick (the mock moves its joints
+// and checks contact; an ideal servo has followed its setpoint already).
+// Returns false once the devices report contact with the scene.
+bool step_devices() noexcept;
+
 }  // namespace handplan::board

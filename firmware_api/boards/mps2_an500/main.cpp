@@ -22,6 +22,8 @@ namespace board = handplan::board;
 // Collision checks per plan_step: what a 1 kHz controller might grant per cycle
 // (10: the longest step stays under 0.5 M instructions, below 1 ms at 600 MHz).
 constexpr long long kStepBudget = HANDPLAN_IMAGE_STEP_BUDGET;
+// Ticks the execution may take (60 s at 1 kHz) before the image gives up.
+constexpr int kMaxExecuteCycles = 60000;
 
 void write_to_console(const char* text, void*) { board::semihost_write0(text); }
 
@@ -82,11 +84,15 @@ extern "C" int handplan_firmware_main() {
       " SysTick ticks");
 
   const board::ImageRun run = board::plan_embedded(kStepBudget, board::systick_ticks);
-  const std::size_t stack_peak = board::stack_peak_use();
   if (run.failed_call != nullptr) {
     say("failed: ", run.failed_call, " returned ", handplan_status_name(run.status));
     return exit_code(run.status);
   }
+  // The solved path executed on the devices at 1 kHz: the controller's
+  // cyclic calls, timed like the plan steps.
+  board::ExecuteRun exec;
+  if (run.status == HANDPLAN_OK) exec = board::execute_embedded(kMaxExecuteCycles, board::systick_ticks);
+  const std::size_t stack_peak = board::stack_peak_use();
   if (!run.params_match) say("warning: the scenario's planner block sets parameters the C API cannot pass");
 
   const double instructions = instructions_of(run.plan_ticks);
@@ -123,6 +129,16 @@ extern "C" int handplan_firmware_main() {
     w.value(set_scene_instructions);
     w.key("instructions_per_tick_measured");
     w.value(per_tick);
+    w.key("execute_instructions");
+    w.value(instructions_of(exec.execute_ticks));
+    w.key("execute_ticks_called");
+    w.value(exec.cycles);
+    w.key("max_tick_instructions");
+    w.value(instructions_of(exec.max_tick_ticks));
+    w.key("tick_instructions");
+    w.value(instructions_of(exec.tick_ticks));
+    w.key("execute_goal_reached");
+    w.value(exec.goal_reached);
     w.key("stack_peak_bytes");
     w.value(static_cast<unsigned long long>(stack_peak));
     w.key("stack_size_bytes");
@@ -141,12 +157,26 @@ extern "C" int handplan_firmware_main() {
       " instructions (", Number(step_instructions / 600.0).text, " us at 600 MHz)");
   say("init: ", Number(init_instructions).text, " instructions (handplan_init); set_scene: ",
       Number(set_scene_instructions).text, " instructions");
+  if (run.status == HANDPLAN_OK) {
+    const double max_tick = instructions_of(exec.max_tick_ticks);
+    say("execute: ", Number(instructions_of(exec.execute_ticks)).text, " instructions (handplan_execute); ",
+        Number(static_cast<long long>(exec.cycles)).text, " ticks for a trajectory of ",
+        Number(exec.trajectory_duration).text, " s, the last one ", handplan_status_name(exec.status),
+        exec.goal_reached ? ", at the goal" : ", NOT at the goal", exec.contact ? ", with contact" : ", no contact");
+    say("execute: longest tick ", Number(max_tick).text, " instructions (", Number(max_tick / 600.0).text,
+        " us at 600 MHz); mean ",
+        Number(exec.cycles > 0 ? instructions_of(exec.tick_ticks) / exec.cycles : 0.0).text, " instructions");
+  }
   say("stack: peak ", Number(static_cast<long long>(stack_peak)).text, " of ",
       Number(static_cast<long long>(board::stack_size())).text, " bytes");
   board::finish_embedded();
   if (board::stack_exhausted()) {
     say("stack: the lowest word was overwritten, the stack may have overflowed");
     return 4;
+  }
+  if (run.status == HANDPLAN_OK && (!exec.goal_reached || exec.contact)) {
+    say("execute: the path's execution did not end at rest at the goal without contact");
+    return 5;
   }
   return exit_code(run.status);
 }

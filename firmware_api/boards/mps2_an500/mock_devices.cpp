@@ -16,6 +16,7 @@ namespace {
 // Constructed in place at run time, never destroyed.
 HANDPLAN_SIL_MOCK_SECTION alignas(sim::MockRobot) unsigned char g_mock_bytes[sizeof(sim::MockRobot)];
 HANDPLAN_SIL_MOCK_SECTION alignas(Scene) unsigned char g_scene_bytes[sizeof(Scene)];
+sim::MockRobot* g_mock = nullptr;
 
 }  // namespace
 
@@ -33,10 +34,17 @@ Status make_devices(const RobotModel& robot, const double* start, int dof_count,
     *failed = "sim::MockRobot::init";
     return st;
   }
+  g_mock = &mock;
   *hal = mock.robot_hal();
   *period = mc.period;
   *failed = nullptr;
   return Status::Ok;
+}
+
+bool step_devices() noexcept {
+  if (g_mock == nullptr) return false;
+  g_mock->step();
+  return g_mock->contact_cycle() < 0;
 }
 
 }  // namespace handplan::board

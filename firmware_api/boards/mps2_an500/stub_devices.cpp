@@ -127,4 +127,6 @@ Status make_devices(const RobotModel& robot, const double* start, int dof_count,
   return Status::Ok;
 }
 
+bool step_devices() noexcept { return true; }
+
 }  // namespace handplan::board
