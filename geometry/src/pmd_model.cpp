@@ -43,6 +43,19 @@ Status glove_from_hand(const PmdModel& pmd, const HandVector& hand_norm, PmdVect
   return Status::Ok;
 }
 
+void project_onto_map(const PmdModel& pmd, const HandVector& hand_norm, PmdVector& glove) noexcept {
+  PmdVector num = PmdVector::Zero(pmd.dims), den = PmdVector::Zero(pmd.dims);
+  for (int d = 0; d < kHandDofs; ++d) {
+    const auto i = static_cast<std::size_t>(d);
+    const int c = pmd.coordinate[i];
+    if (c < 0) continue;
+    num[c] += pmd.gain[i] * (hand_norm[d] - pmd.offset[i]);
+    den[c] += pmd.gain[i] * pmd.gain[i];
+  }
+  glove.resize(pmd.dims);
+  for (int c = 0; c < pmd.dims; ++c) glove[c] = den[c] > 0.0 ? num[c] / den[c] : 0.0;
+}
+
 namespace {
 
 bool finite(double x) noexcept { return std::isfinite(x); }

@@ -265,6 +265,97 @@ TEST_CASE("glove_from_hand inverts the map and names the broken constraint") {
   }
 }
 
+// The least-squares problem project_onto_map solves, stated as a matrix: A g = h - offset
+// with A(d, coordinate[d]) = gain[d] (a held DOF's row is zero), solved by QR.
+PmdVector least_squares_glove(const PmdModel& m, const HandVector& hand) {
+  Eigen::MatrixXd a = Eigen::MatrixXd::Zero(kHandDofs, m.dims);
+  Eigen::VectorXd b(kHandDofs);
+  for (int d = 0; d < kHandDofs; ++d) {
+    const auto i = static_cast<std::size_t>(d);
+    if (m.coordinate[i] >= 0) a(d, m.coordinate[i]) = m.gain[i];
+    b[d] = hand[d] - m.offset[i];
+  }
+  const Eigen::VectorXd g = a.colPivHouseholderQr().solve(b);
+  PmdVector out(m.dims);
+  for (int c = 0; c < m.dims; ++c) out[c] = g[c];
+  return out;
+}
+
+double squared_residual(const PmdModel& m, const HandVector& hand, const PmdVector& glove) {
+  HandVector back;
+  hand_from_glove(m, glove, back);
+  return (back - hand).squaredNorm();
+}
+
+TEST_CASE("project_onto_map inverts the map on postures on the map") {
+  const PmdModel m = built_sah();
+  std::mt19937_64 rng(test::sweep_seed(13));
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const int n = test::sweep_count(200);
+  for (int t = 0; t < n; ++t) {
+    CAPTURE(t);
+    PmdVector glove(m.dims);
+    for (int c = 0; c < m.dims; ++c) glove[c] = unit(rng);
+    HandVector hand;
+    hand_from_glove(m, glove, hand);
+    PmdVector projected;
+    project_onto_map(m, hand, projected);
+    REQUIRE(projected.size() == m.dims);
+    CHECK((projected - glove).cwiseAbs().maxCoeff() < 1e-12);
+    PmdVector inverse;
+    REQUIRE(glove_from_hand(m, hand, inverse) == Status::Ok);
+    CHECK((projected - inverse).cwiseAbs().maxCoeff() < 1e-12);
+  }
+}
+
+TEST_CASE("project_onto_map gives the least-squares glove coordinates off the map") {
+  const PmdModel m = built_sah();
+  std::mt19937_64 rng(test::sweep_seed(17));
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const int n = test::sweep_count(200);
+  int off_map = 0;
+  for (int t = 0; t < n; ++t) {
+    CAPTURE(t);
+    HandVector hand;
+    for (int d = 0; d < kHandDofs; ++d) hand[d] = unit(rng);
+    PmdVector glove;
+    off_map += glove_from_hand(m, hand, glove) == Status::NotInPmdMap ? 1 : 0;
+    PmdVector projected;
+    project_onto_map(m, hand, projected);
+    CHECK((projected - least_squares_glove(m, hand)).cwiseAbs().maxCoeff() < 1e-9);
+    // No coordinate moved either way makes the residual smaller.
+    const double best = squared_residual(m, hand, projected);
+    for (int c = 0; c < m.dims; ++c) {
+      for (const double step : {-1e-4, 1e-4}) {
+        PmdVector moved = projected;
+        moved[c] += step;
+        CHECK(squared_residual(m, hand, moved) > best);
+      }
+    }
+  }
+  CHECK(off_map == n);  // random postures break the map's constraints
+}
+
+TEST_CASE("project_onto_map: a coordinate that drives no DOF is 0, held DOF do not count") {
+  PmdModel m;
+  m.dims = 2;
+  m.coordinate.fill(-1);
+  m.offset.fill(0.5);
+  m.gain.fill(0.0);
+  m.coordinate[0] = 0;  // two DOF driven by coordinate 0 with gains 1 and 2
+  m.gain[0] = 1.0;
+  m.coordinate[3] = 0;
+  m.gain[3] = 2.0;
+  HandVector hand = HandVector::Constant(0.9);  // the held DOF are off their offset
+  hand[0] = 0.5 + 0.3;
+  hand[3] = 0.5 + 0.4;
+  PmdVector glove;
+  project_onto_map(m, hand, glove);
+  REQUIRE(glove.size() == 2);
+  CHECK(glove[0] == doctest::Approx((1.0 * 0.3 + 2.0 * 0.4) / (1.0 + 4.0)).epsilon(1e-15));
+  CHECK(glove[1] == 0.0);
+}
+
 TEST_CASE("pmd_model_from_published rejects bad data and leaves the model alone") {
   const PmdModel good = built_sah();
   PmdModel m = good;
@@ -377,6 +468,7 @@ TEST_CASE("building the model and mapping postures allocate nothing") {
   const Status built = pmd_model_from_published(d, m);
   hand_from_glove(m, m.mean, hand);
   const Status back = glove_from_hand(m, hand, glove, &broken);
+  project_onto_map(m, hand, glove);
   CHECK(counter.count() == 0);
   CHECK(built == Status::Ok);
   CHECK(back == Status::Ok);

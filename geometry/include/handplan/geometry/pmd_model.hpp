@@ -37,6 +37,15 @@ void hand_from_glove(const PmdModel& pmd, const PmdVector& glove, HandVector& ha
 Status glove_from_hand(const PmdModel& pmd, const HandVector& hand_norm, PmdVector& glove,
                        int* broken_dof = nullptr) noexcept;
 
+// The glove coordinates whose image under the map is nearest to a 13-DOF
+// posture in the least-squares sense (normalized units): each DOF depends on one
+// coordinate, so coordinate c takes sum(gain_d * (hand_d - offset_d)) /
+// sum(gain_d^2) over the DOF d it drives; held DOF do not count, and a
+// coordinate that drives no DOF is 0. For a posture on the map it is
+// glove_from_hand's answer. A measured hand is never exactly on the map
+// (sensor noise, tracking error): this is its nearest posture on it.
+void project_onto_map(const PmdModel& pmd, const HandVector& hand_norm, PmdVector& glove) noexcept;
+
 // ---- building the model from published PCA data ------------------------------
 
 // The linear map glove coordinates -> 13 hand DOF (normalized units, handplan's
