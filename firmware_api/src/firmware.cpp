@@ -181,9 +181,9 @@ Status store_path(Context& c) noexcept {
 }  // namespace
 }  // namespace handplan::firmware
 
-using handplan::Status;
-using handplan::firmware::Context;
-using handplan::firmware::g_ctx;
+// The entry points below are the C ABI; inside them, the library's names.
+using namespace handplan;
+using namespace handplan::firmware;
 
 extern "C" {
 
@@ -191,7 +191,7 @@ void handplan_default_config(handplan_config* config) {
   if (config == nullptr) return;
   *config = handplan_config{};
   config->abi_version = HANDPLAN_ABI_VERSION;
-  const handplan::firmware::ConfigDefaults& d = handplan::firmware::kDefaults;
+  const ConfigDefaults& d = kDefaults;
   config->period = d.period;
   config->following_error_limit = d.following_error_limit;
   config->following_error_cycles = d.following_error_cycles;
@@ -201,19 +201,17 @@ void handplan_default_config(handplan_config* config) {
   config->planner = d.planner;
 }
 
-int handplan_planner_built(int planner) { return handplan::firmware::planner_built(planner) ? 1 : 0; }
+int handplan_planner_built(int planner) { return planner_built(planner) ? 1 : 0; }
 
 handplan_status handplan_build_capacities(handplan_capacities* out) {
   if (out == nullptr) return HANDPLAN_ERR_INVALID_ARGUMENT;
-  out->max_roadmap_nodes = handplan::kFirmwareRoadmapNodes;
-  out->max_path_waypoints = handplan::kFirmwarePathWaypoints;
-  out->max_obstacles = handplan::kMaxObstacles;
+  out->max_roadmap_nodes = kFirmwareRoadmapNodes;
+  out->max_path_waypoints = kFirmwarePathWaypoints;
+  out->max_obstacles = kMaxObstacles;
   return HANDPLAN_OK;
 }
 
 handplan_status handplan_init(const handplan_config* config) {
-  using namespace handplan;
-  using namespace handplan::firmware;
   if (g_ctx != nullptr) return HANDPLAN_ERR_BUSY;
   if (config == nullptr) return HANDPLAN_ERR_INVALID_ARGUMENT;
   if (config->abi_version != HANDPLAN_ABI_VERSION) return HANDPLAN_ERR_ABI_MISMATCH;
@@ -269,17 +267,15 @@ handplan_status handplan_init(const handplan_config* config) {
 }
 
 handplan_status handplan_shutdown(void) {
-  using namespace handplan::firmware;
   if (g_ctx == nullptr) return HANDPLAN_ERR_NOT_INITIALIZED;
   g_ready.store(false, std::memory_order_release);
-  handplan::hal::robot_transition(g_ctx->devices, handplan::hal::Transition::Shutdown);
+  hal::robot_transition(g_ctx->devices, hal::Transition::Shutdown);
   g_ctx->~Context();
   g_ctx = nullptr;
   return HANDPLAN_OK;
 }
 
 handplan_status handplan_set_scene(const handplan_obstacle* obstacles, int count) {
-  using namespace handplan::firmware;
   if (g_ctx == nullptr) return HANDPLAN_ERR_NOT_INITIALIZED;
   Context& c = *g_ctx;
   if (c.run.state != HANDPLAN_STATE_IDLE || c.planner.in_progress()) return HANDPLAN_ERR_BUSY;
@@ -303,8 +299,6 @@ void handplan_default_plan_request(handplan_plan_request* request) {
 }
 
 handplan_status handplan_plan_begin(const handplan_plan_request* request) {
-  using namespace handplan;
-  using namespace handplan::firmware;
   if (g_ctx == nullptr) return HANDPLAN_ERR_NOT_INITIALIZED;
   Context& c = *g_ctx;
   if (request == nullptr) return HANDPLAN_ERR_INVALID_ARGUMENT;
@@ -343,8 +337,6 @@ handplan_status handplan_plan_begin(const handplan_plan_request* request) {
 }
 
 handplan_status handplan_plan_step(int64_t check_budget) {
-  using namespace handplan;
-  using namespace handplan::firmware;
   if (g_ctx == nullptr) return HANDPLAN_ERR_NOT_INITIALIZED;
   Context& c = *g_ctx;
   if (!c.plan_begun) return HANDPLAN_ERR_NO_PLAN;
@@ -360,14 +352,12 @@ handplan_status handplan_plan_step(int64_t check_budget) {
 }
 
 handplan_status handplan_plan_cancel(void) {
-  using namespace handplan::firmware;
   if (!g_ready.load(std::memory_order_acquire)) return HANDPLAN_ERR_NOT_INITIALIZED;
   g_ctx->cancel.store(true, std::memory_order_relaxed);
   return HANDPLAN_OK;
 }
 
 handplan_status handplan_get_plan_info(handplan_plan_info* out) {
-  using namespace handplan::firmware;
   if (out == nullptr) return HANDPLAN_ERR_INVALID_ARGUMENT;
   *out = handplan_plan_info{};
   if (g_ctx == nullptr) return HANDPLAN_ERR_NOT_INITIALIZED;
@@ -391,7 +381,6 @@ handplan_status handplan_get_plan_info(handplan_plan_info* out) {
 }
 
 handplan_status handplan_get_path(double* waypoints, int max_waypoints, int* waypoint_count) {
-  using namespace handplan::firmware;
   if (g_ctx == nullptr) return HANDPLAN_ERR_NOT_INITIALIZED;
   if (waypoint_count == nullptr) return HANDPLAN_ERR_INVALID_ARGUMENT;
   const Context& c = *g_ctx;
@@ -407,8 +396,6 @@ handplan_status handplan_get_path(double* waypoints, int max_waypoints, int* way
 }
 
 handplan_status handplan_execute(void) {
-  using namespace handplan;
-  using namespace handplan::firmware;
   if (g_ctx == nullptr) return HANDPLAN_ERR_NOT_INITIALIZED;
   Context& c = *g_ctx;
   if (c.run.fault != HANDPLAN_OK) return HANDPLAN_ERR_FAULTED;
@@ -436,7 +423,6 @@ handplan_status handplan_execute(void) {
 }
 
 handplan_status handplan_stop(void) {
-  using namespace handplan::firmware;
   if (g_ctx == nullptr) return HANDPLAN_ERR_NOT_INITIALIZED;
   Context& c = *g_ctx;
   if (c.run.state == HANDPLAN_STATE_EXECUTING) {
@@ -450,8 +436,6 @@ handplan_status handplan_stop(void) {
 }
 
 handplan_status handplan_tick(void) {
-  using namespace handplan;
-  using namespace handplan::firmware;
   if (g_ctx == nullptr) return HANDPLAN_ERR_NOT_INITIALIZED;
   Context& c = *g_ctx;
   ++c.cycle;
@@ -507,8 +491,6 @@ handplan_status handplan_tick(void) {
 }
 
 handplan_status handplan_recover(void) {
-  using namespace handplan;
-  using namespace handplan::firmware;
   if (g_ctx == nullptr) return HANDPLAN_ERR_NOT_INITIALIZED;
   Context& c = *g_ctx;
   if (c.run.fault == HANDPLAN_OK) return HANDPLAN_OK;
@@ -530,7 +512,6 @@ handplan_status handplan_recover(void) {
 }
 
 handplan_status handplan_get_execution(handplan_execution_info* out) {
-  using namespace handplan::firmware;
   if (out == nullptr) return HANDPLAN_ERR_INVALID_ARGUMENT;
   *out = handplan_execution_info{};
   out->fault_cycle = -1;
