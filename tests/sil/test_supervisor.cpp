@@ -149,9 +149,8 @@ fw::Reading random_reading(std::mt19937_64& rng, fw::Liveness& live) {
   return r;
 }
 
-}  // namespace supervisor_test
-
-using namespace supervisor_test;
+// The test cases stand in the namespace too: the suite is a unity build, and
+// its other files' helpers must not meet these.
 
 TEST_CASE("supervisor: each fault bit maps to its own status") {
   std::set<int> codes;
@@ -509,3 +508,5 @@ TEST_CASE("supervisor: a tick's decisions allocate nothing") {
   CHECK(settled.next.state == HANDPLAN_STATE_FAULTED);
   CHECK(finite);
 }
+
+}  // namespace supervisor_test
