@@ -125,7 +125,7 @@ bool ConfigChecker::hand_self_valid(const DofVector& x, Contact* contact) noexce
   return world_.hand_self_free(poses_, contact, world_.within_ranges(q_));
 }
 
-bool ConfigChecker::valid(const DofVector& x, Rejection* why, Contact* contact, int hand_self_known) noexcept {
+bool ConfigChecker::valid(const DofVector& x, Rejection* why, Contact* contact, HandSelfVerdict hand_self) noexcept {
   ++checks_;
   Contact local;
   Contact* c = contact != nullptr ? contact : &local;
@@ -135,7 +135,7 @@ bool ConfigChecker::valid(const DofVector& x, Rejection* why, Contact* contact, 
     return false;
   };
   if (!space_.to_joints(x, q_)) return reject(Rejection::JointRange);
-  if (hand_self_known == 0) {
+  if (hand_self == HandSelfVerdict::Colliding) {
     ++world_.checks;
     return reject(Rejection::HandSelf);
   }
@@ -143,7 +143,7 @@ bool ConfigChecker::valid(const DofVector& x, Rejection* why, Contact* contact, 
   // one costs more than it: docs/COLLISION.md, "Batched checks").
   world_.forward(q_, poses_);
   ++world_.checks;
-  const bool free = world_.poses_free(poses_, hand_self_known < 0, c, world_.within_ranges(q_));
+  const bool free = world_.poses_free(poses_, hand_self == HandSelfVerdict::Unknown, c, world_.within_ranges(q_));
   if (!free) {
     if (c->kind == ContactKind::Scene) return reject(Rejection::Scene);
     const RobotModel& r = space_.robot();

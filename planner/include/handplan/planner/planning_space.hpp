@@ -49,6 +49,14 @@ enum class Rejection : std::uint8_t { None, JointRange, HandSelf, ArmSelf, Scene
 inline constexpr int kRejectionKinds = 5;
 const char* rejection_name(Rejection r) noexcept;
 
+// What a caller already knows of the hand's self-collision (among the hand's
+// own shapes; the arm does not change it), so that a check need not redo it.
+enum class HandSelfVerdict : std::int8_t {
+  Unknown,    // not known: the check tests the hand's self pairs
+  Free,       // known free: the check skips the hand's self pairs
+  Colliding,  // known colliding: rejected as HandSelf without any geometry
+};
+
 // Counts of rejections and the most frequent colliding pairs (per shape pair
 // for self, per shape x obstacle for the scene).
 struct RejectionStats {
@@ -73,10 +81,10 @@ class ConfigChecker {
   CheckerKind kind() const noexcept { return kind_; }
 
   // One configuration (the one-configuration check, whatever the kind: a
-  // batch of one costs more). hand_self_known: -1 compute, 0 known
-  // colliding, 1 known free.
+  // batch of one costs more). hand_self: what is known of the hand's
+  // self-collision at x (HandSelfVerdict).
   bool valid(const DofVector& x, Rejection* why = nullptr, Contact* contact = nullptr,
-             int hand_self_known = -1) noexcept;
+             HandSelfVerdict hand_self = HandSelfVerdict::Unknown) noexcept;
   // n configurations (n > 0) in the order given, for an edge: with the
   // batched check, kBatchLanes at a time, stopping after the first batch in
   // which one is invalid (every configuration of the batches evaluated

@@ -80,14 +80,14 @@ struct Context {
   }
 
   // One counted check: a rejection goes to this dimension's report (by
-  // reason) and to the tally of colliding pairs. hand_self_known: the hand's
-  // cached self-collision verdict (-1 unknown, 0 colliding, 1 free).
-  bool check(const DofVector& x, int hand_self_known, Contact* contact_out) noexcept {
+  // reason) and to the tally of colliding pairs. hand_self: the hand's cached
+  // self-collision verdict.
+  bool check(const DofVector& x, HandSelfVerdict hand_self, Contact* contact_out) noexcept {
     DimensionReport& rep = report();
     Rejection why = Rejection::None;
     Contact contact;
     ++rep.samples;
-    const bool ok = checker.valid(x, &why, &contact, hand_self_known);
+    const bool ok = checker.valid(x, &why, &contact, hand_self);
     if (!ok) {
       rep.rejected[static_cast<std::size_t>(why)] += 1;
       rejections.note(why, contact);

@@ -18,7 +18,7 @@ namespace handplan::find_path {
 // the layers: whether the hand collides with itself does not depend on the arm.
 struct HandSample {
   PmdVector glove;
-  std::int8_t hand_self = -1;  // -1 unknown, 0 colliding, 1 free
+  HandSelfVerdict hand_self = HandSelfVerdict::Unknown;
 };
 
 class HandSet {
@@ -57,8 +57,8 @@ class HandSet {
     ctx.draw_hand(h.glove);
     DofVector x;
     ctx.compose(arm, h.glove, x);
-    if (ctx.check(x, -1, nullptr)) {
-      h.hand_self = 1;
+    if (ctx.check(x, HandSelfVerdict::Unknown, nullptr)) {
+      h.hand_self = HandSelfVerdict::Free;
       set_[static_cast<std::size_t>(size_++)] = h;
       ++found_;
     }

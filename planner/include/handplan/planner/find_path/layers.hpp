@@ -70,7 +70,7 @@ class LayerSampling {
       const RobotModel& robot = ctx.checker.space().robot();
       if (!ok && c.kind == ContactKind::Self && robot.shapes[static_cast<std::size_t>(c.a)].hand &&
           robot.shapes[static_cast<std::size_t>(c.b)].hand) {
-        hand.hand_self = 0;  // this hand collides with itself whatever the arm does
+        hand.hand_self = HandSelfVerdict::Colliding;  // this hand collides with itself whatever the arm does
       }
     } else {
       // 2b-ii: a free trial ends the layer's run of failures, a failed one extends it.
@@ -79,7 +79,7 @@ class LayerSampling {
       PmdVector glove;
       ctx.draw_hand(glove);
       ctx.compose(arm, glove, x);
-      ok = ctx.check(x, -1, &c);
+      ok = ctx.check(x, HandSelfVerdict::Unknown, &c);
       failed_run_ = ok ? 0 : failed_run_ + 1;
     }
     if (ok) {
