@@ -1,6 +1,7 @@
 // EdgeWalk (planner/edge_walk.hpp): the edge-by-edge validation of a lazy
-// search's candidate paths, resumable, against GraphSearch::lazy_astar with
-// the local planner (the same order, not resumable) on seeded random roadmaps.
+// search's candidate paths, resumable, against lazy A* with the local planner
+// (tests/support/lazy_astar_reference.hpp: the same order, not resumable) on
+// seeded random roadmaps.
 #include <doctest/doctest.h>
 
 #include <algorithm>
@@ -13,6 +14,7 @@
 #include "handplan/planner/edge_walk.hpp"
 #include "handplan/planner/local_planner.hpp"
 #include "handplan/planner/search.hpp"
+#include "lazy_astar_reference.hpp"
 #include "test_support.hpp"
 
 using namespace handplan;
@@ -89,8 +91,8 @@ TEST_CASE("the edge walk checks lazy_astar's points in lazy_astar's order, howev
     std::vector<Key> ref_seen, seen;
     LocalPlanner<RecordingBall> ref_local(RecordingBall{&ball, &ref_seen}, resolution);
     NodePath<kPath> ref_path, path;
-    const SearchResult ref = ref_search->lazy_astar(
-        *ref_map, start, goal, ref_path,
+    const test::LazySearchResult ref = test::lazy_astar(
+        *ref_search, *ref_map, start, goal, ref_path,
         [&](const DofVector& a, const DofVector& b) { return ref_local.check_segment(a, b, false); });
     REQUIRE(ref.status == Status::Ok);
 

@@ -14,6 +14,7 @@
 #include "handplan/planner/min_heap.hpp"
 #include "handplan/planner/path.hpp"
 #include "handplan/planner/search.hpp"
+#include "lazy_astar_reference.hpp"
 #include "test_support.hpp"
 
 using namespace handplan;
@@ -211,6 +212,8 @@ TEST_CASE("search edge cases: start == goal, bad ids, a path buffer too small") 
   CHECK(path.empty());
 }
 
+// Lazy A* (tests/support/lazy_astar_reference.hpp) is the reference of the
+// planners' lazy edge orders (test_edge_walk.cpp): here it is proven itself.
 TEST_CASE("lazy A* finds the shortest path over the truly valid edges") {
   const int cases = std::max(10, test::sweep_count(60));  // >= 10: the re-search must happen (with 3 it may not)
   Rng rng(test::sweep_seed(24));
@@ -243,7 +246,7 @@ TEST_CASE("lazy A* finds the shortest path over the truly valid edges") {
       return truth(a, b);
     };
     NodePath<64> path;
-    const SearchResult r = search->lazy_astar(*map, start, goal, path, validator);
+    const test::LazySearchResult r = test::lazy_astar(*search, *map, start, goal, path, validator);
     REQUIRE(r.status == Status::Ok);
     CHECK_FALSE(r.round_limit);
     CHECK(r.edges_checked == validator_calls);
@@ -287,12 +290,12 @@ TEST_CASE("lazy A* stops at max_rounds") {
   auto blocked_near_axis = [](const DofVector& a, const DofVector& b) { return a[1] + b[1] > 0.5; };
   auto search = std::make_unique<TestSearch>();
   NodePath<8> path;
-  SearchResult r = search->lazy_astar(*map, 0, 3, path, blocked_near_axis, 1);
+  test::LazySearchResult r = test::lazy_astar(*search, *map, 0, 3, path, blocked_near_axis, 1);
   CHECK(r.round_limit);
   CHECK_FALSE(r.found);
   CHECK(path.empty());
   CHECK(r.edges_invalidated == 1);
-  r = search->lazy_astar(*map, 0, 3, path, blocked_near_axis);  // resumes with the marks kept
+  r = test::lazy_astar(*search, *map, 0, 3, path, blocked_near_axis);  // resumes with the marks kept
   CHECK(r.found);
   CHECK_FALSE(r.round_limit);
   REQUIRE(path.size() == 3);
@@ -315,12 +318,12 @@ TEST_CASE("search and lazy search allocate nothing") {
   }
   long allocations = 0;
   SearchResult plain;
-  SearchResult lazy;
+  test::LazySearchResult lazy;
   Status converted = Status::InvalidArgument;
   {
     test::CountAllocations counter;
     plain = search->astar(*map, 0, 511, *path);
-    lazy = search->lazy_astar(*map, 0, 511, *path, BallBlocksMidpoint{});
+    lazy = test::lazy_astar(*search, *map, 0, 511, *path, BallBlocksMidpoint{});
     converted = waypoints_from_nodes(*map, *path, *waypoints);
     allocations = counter.count();
   }

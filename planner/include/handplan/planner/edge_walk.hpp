@@ -2,7 +2,7 @@
 // the start side, each checked in full by the straight-line local planner
 // (LocalPlanner::check_segment(from, to, false): both ends are roadmap nodes,
 // known valid) and marked Valid or Invalid, stopping at the first blocked
-// one — GraphSearch::lazy_astar's order, resumable. LazyOrder::EdgeByEdge
+// one — the order of plain lazy A*, resumable. LazyOrder::EdgeByEdge
 // of FIND PATH's search (find_path/search.hpp) and of the full-space PRM,
 // the alternative to the coarse-to-fine PathSweep (path_sweep.hpp), with
 // the same begin()/advance() contract, except that advance() returns after

@@ -20,7 +20,7 @@ enum class PmdOrdering : std::uint8_t {
 // (docs/PLANNER.md, "Lazy edge order"): FIND PATH and the full-space PRM.
 enum class LazyOrder : std::uint8_t {
   CoarseToFine,  // every edge's midpoint, then every edge's quarter points, ... (path_sweep.hpp)
-  EdgeByEdge,    // each edge in full, from the start side (GraphSearch::lazy_astar's order)
+  EdgeByEdge,    // each edge in full, from the start side, as plain lazy A* (edge_walk.hpp)
 };
 
 // Which collision check the planners use (docs/COLLISION.md, "Batched checks").

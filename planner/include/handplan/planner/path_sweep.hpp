@@ -3,7 +3,7 @@
 // eighth points, ..., until neighbouring samples are at most `resolution`
 // apart on every edge. A blocked edge is then found after about one check per
 // edge of the path, instead of after every edge before it has been checked in
-// full (the edge-by-edge order of GraphSearch::lazy_astar), and most candidate
+// full (the edge-by-edge order of plain lazy A*, EdgeWalk), and most candidate
 // paths of a lazy search are abandoned that way (docs/PLANNER.md, "Lazy edge
 // order").
 //

@@ -1,7 +1,8 @@
 // Shortest paths on a Roadmap: A* (Dijkstra with the zero heuristic) on a
-// fixed-capacity indexed binary heap, never traversing an Invalid edge, and a
-// lazy variant that validates the edges of each candidate path through a
-// caller's functor, marks them, and searches again until a path survives.
+// fixed-capacity indexed binary heap, never traversing an Invalid edge. The
+// lazy searches validate each candidate path's edges between searches with
+// PathSweep (path_sweep.hpp) or EdgeWalk (edge_walk.hpp), reading the path's
+// edges with edge_into().
 //
 // The workspace (costs, parents, heap) lives in the GraphSearch object: size
 // it for the roadmap (GraphSearch<RoadmapT::kMaxNodes>), keep it next to the
@@ -33,12 +34,7 @@ struct SearchResult {
   Status status = Status::Ok;
   bool found = false;      // a path exists (with status Ok: it is in `path`)
   double cost = 0.0;       // sum of the path's edge lengths
-  int expanded = 0;        // nodes taken off the heap (all rounds)
-  // Lazy search only:
-  int rounds = 0;              // searches run
-  int edges_checked = 0;       // calls of the edge validator
-  int edges_invalidated = 0;   // edges it rejected (now marked Invalid)
-  bool round_limit = false;    // gave up at max_rounds without a verified path
+  int expanded = 0;        // nodes taken off the heap
 };
 
 template <int MaxNodes>
@@ -98,49 +94,6 @@ class GraphSearch {
   template <class RoadmapT, std::size_t N>
   SearchResult dijkstra(const RoadmapT& map, NodeId start, NodeId goal, NodePath<N>& path) noexcept {
     return astar(map, start, goal, path, ZeroDistance{});
-  }
-
-  // Lazy A*: search; check the path's Unchecked edges from the start side
-  // with edge_valid(q_from, q_to) -> bool, marking each Valid or Invalid and
-  // stopping at the first Invalid one; search again; until every edge of the
-  // path is Valid, no path is left, or max_rounds searches have run. Each
-  // failed round invalidates an edge, so at most edge_count() + 1 rounds run
-  // even without max_rounds.
-  template <class RoadmapT, std::size_t N, class EdgeValid, class Heuristic = EuclideanDistance>
-  SearchResult lazy_astar(RoadmapT& map, NodeId start, NodeId goal, NodePath<N>& path, EdgeValid&& edge_valid,
-                          int max_rounds = std::numeric_limits<int>::max(),
-                          Heuristic heuristic = Heuristic{}) noexcept {
-    SearchResult total;
-    for (;;) {
-      if (total.rounds >= max_rounds) {
-        total.round_limit = true;
-        total.found = false;
-        path.clear();
-        return total;
-      }
-      ++total.rounds;
-      const SearchResult r = astar(map, start, goal, path, heuristic);
-      total.status = r.status;
-      total.found = r.found;
-      total.cost = r.cost;
-      total.expanded += r.expanded;
-      if (r.status != Status::Ok || !r.found) return total;
-
-      bool all_valid = true;
-      for (std::size_t i = 1; i < path.size(); ++i) {
-        const EdgeId e = via_[at(path[i])];
-        if (map.edge_state(e) == EdgeState::Valid) continue;
-        ++total.edges_checked;
-        const bool ok = edge_valid(map.config(path[i - 1]), map.config(path[i]));
-        map.set_edge_state(e, ok ? EdgeState::Valid : EdgeState::Invalid);
-        if (!ok) {
-          ++total.edges_invalidated;
-          all_valid = false;
-          break;
-        }
-      }
-      if (all_valid) return total;
-    }
   }
 
   // The edge the last search used to reach node n (kNoEdge for its start and
