@@ -48,7 +48,14 @@ endfunction()
 
 handplan_test_suite(geometry LIBS handplan::geometry)
 if(HANDPLAN_BUILD_TOOLS)
-  handplan_test_suite(planner LIBS handplan::planner handplan_io)
+  # The planner suite's lazy-check fixtures (support/lazy_check_fixtures.*: a
+  # ball world, random roadmaps): planner code, so a library of its own beside
+  # handplan_test_support, which every suite links.
+  add_library(handplan_test_lazy_fixtures STATIC support/lazy_check_fixtures.cpp)
+  target_include_directories(handplan_test_lazy_fixtures PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
+  target_link_libraries(handplan_test_lazy_fixtures PUBLIC doctest::doctest handplan::planner)
+  handplan_strict_warnings(handplan_test_lazy_fixtures)
+  handplan_test_suite(planner LIBS handplan::planner handplan_io handplan_test_lazy_fixtures)
   handplan_test_suite(tools LIBS handplan_io)
   # The CLI tests start the handplan command through a shell; in a cross build
   # it is a target binary, so it runs through the same emulator as the tests.

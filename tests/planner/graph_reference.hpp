@@ -8,6 +8,7 @@
 
 #include "handplan/planner/rng.hpp"
 #include "handplan/planner/roadmap.hpp"
+#include "random_config.hpp"
 
 namespace handplan::test {
 
@@ -24,12 +25,6 @@ struct RandomGraph {
   std::vector<DofVector> configs;
   std::vector<RefEdge> edges;
 };
-
-inline DofVector random_config(Rng& rng, int dim) {
-  DofVector q(dim);
-  for (int i = 0; i < dim; ++i) q[i] = rng.uniform();
-  return q;
-}
 
 // euclidean_lengths: edge length = distance of the endpoints (A* with the
 // Euclidean heuristic is then optimal); otherwise random lengths in [0, 2).

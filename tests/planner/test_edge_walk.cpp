@@ -5,16 +5,15 @@
 #include <doctest/doctest.h>
 
 #include <algorithm>
-#include <cstring>
 #include <memory>
 #include <vector>
 
 #include "alloc_counter.hpp"
-#include "graph_reference.hpp"
 #include "handplan/planner/edge_walk.hpp"
 #include "handplan/planner/local_planner.hpp"
 #include "handplan/planner/search.hpp"
 #include "lazy_astar_reference.hpp"
+#include "lazy_check_fixtures.hpp"
 #include "test_support.hpp"
 
 using namespace handplan;
@@ -22,45 +21,9 @@ using namespace handplan;
 namespace {
 namespace walk_test {
 
-using TestMap = Roadmap<64, 512>;
+using TestMap = test::LazyTestMap;
 using TestSearch = GraphSearch<TestMap::kMaxNodes>;
 constexpr std::size_t kPath = 64;
-
-// The hidden truth: a point is blocked inside a ball; every point asked
-// about is recorded (bit patterns), to compare the order of two checkers.
-struct Ball {
-  DofVector centre;
-  double radius = 0.0;
-};
-using Key = std::vector<std::uint64_t>;
-struct RecordingBall {
-  const Ball* ball = nullptr;
-  std::vector<Key>* seen = nullptr;
-  bool operator()(const DofVector& q) const {
-    if (seen != nullptr) {
-      Key k(static_cast<std::size_t>(q.size()));
-      for (int i = 0; i < q.size(); ++i) std::memcpy(&k[static_cast<std::size_t>(i)], &q[i], sizeof(double));
-      seen->push_back(k);
-    }
-    return (q - ball->centre).norm() > ball->radius;
-  }
-};
-struct PlainBall {
-  const Ball* ball = nullptr;
-  bool operator()(const DofVector& q) const noexcept { return (q - ball->centre).norm() > ball->radius; }
-};
-
-void random_roadmap(Rng& rng, TestMap& map, int nodes, int edges) {
-  map.clear();
-  for (int i = 0; i < nodes; ++i) REQUIRE(map.add_node(test::random_config(rng, 3)) == Status::Ok);
-  for (int i = 0; i < edges; ++i) {
-    const auto u = static_cast<NodeId>(rng.below(static_cast<std::uint32_t>(nodes)));
-    const auto v = static_cast<NodeId>((static_cast<std::uint32_t>(u) + 1 +
-                                        rng.below(static_cast<std::uint32_t>(nodes - 1))) %
-                                       static_cast<std::uint32_t>(nodes));
-    if (map.find_edge(u, v) == kNoEdge) REQUIRE(map.connect(u, v) == Status::Ok);
-  }
-}
 
 }  // namespace walk_test
 }  // namespace
@@ -78,33 +41,27 @@ TEST_CASE("the edge walk checks lazy_astar's points in lazy_astar's order, howev
   int found_total = 0, blocked_total = 0, paused_total = 0;
   for (int c = 0; c < cases; ++c) {
     CAPTURE(c);
-    const int nodes = 2 + static_cast<int>(rng.below(40));
-    random_roadmap(rng, *map, nodes, 3 * nodes);
+    const test::LazyCase lc = test::random_lazy_case(rng, *map);
     *ref_map = *map;
-    Ball ball;
-    ball.centre = test::random_config(rng, 3);
-    ball.radius = rng.uniform(0.05, 0.35);
-    const double resolution = rng.uniform(0.01, 0.1);
-    const NodeId start = 0, goal = static_cast<NodeId>(nodes - 1);
 
     // The reference: lazy A* with the local planner, each edge in full.
-    std::vector<Key> ref_seen, seen;
-    LocalPlanner<RecordingBall> ref_local(RecordingBall{&ball, &ref_seen}, resolution);
+    std::vector<test::PointKey> ref_seen, seen;
+    LocalPlanner<test::RecordingBall> ref_local(test::RecordingBall{&lc.ball, &ref_seen}, lc.resolution);
     NodePath<kPath> ref_path, path;
     const test::LazySearchResult ref = test::lazy_astar(
-        *ref_search, *ref_map, start, goal, ref_path,
+        *ref_search, *ref_map, lc.start, lc.goal, ref_path,
         [&](const DofVector& a, const DofVector& b) { return ref_local.check_segment(a, b, false); });
     REQUIRE(ref.status == Status::Ok);
 
     // The walk in a lazy search's loop; half the cases in allowances of one to three checks.
-    EdgeWalk<kPath, RecordingBall> walk(RecordingBall{&ball, &seen});
+    EdgeWalk<kPath, test::RecordingBall> walk(test::RecordingBall{&lc.ball, &seen});
     const std::int64_t allowance = c % 2 == 0 ? 0 : 1 + static_cast<std::int64_t>(rng.below(3));
     bool found = false;
     for (int round = 0; round < 2000; ++round) {
-      const SearchResult r = search->astar(*map, start, goal, path);
+      const SearchResult r = search->astar(*map, lc.start, lc.goal, path);
       REQUIRE(r.status == Status::Ok);
       if (!r.found) break;
-      walk.begin(*map, path, [&](NodeId n) { return search->edge_into(n); }, resolution);
+      walk.begin(*map, path, [&](NodeId n) { return search->edge_into(n); }, lc.resolution);
       SegmentState st = SegmentState::Pending;
       while ((st = walk.advance(*map, allowance)) == SegmentState::Pending) ++paused_total;
       if (st == SegmentState::Blocked) {
@@ -141,14 +98,14 @@ TEST_CASE("the edge walk asks before each edge and leaves an edge it may not che
     REQUIRE(map->add_node(q) == Status::Ok);
   }
   for (int i = 0; i < 3; ++i) REQUIRE(map->connect(static_cast<NodeId>(i), static_cast<NodeId>(i + 1)) == Status::Ok);
-  Ball far;
+  test::Ball far;
   far.centre = DofVector::Constant(3, 5.0);
   far.radius = 0.1;
   auto search = std::make_unique<TestSearch>();
   NodePath<kPath> path;
   REQUIRE(search->astar(*map, 0, 3, path).found);
-  std::vector<Key> seen;
-  EdgeWalk<kPath, RecordingBall> walk(RecordingBall{&far, &seen});
+  std::vector<test::PointKey> seen;
+  EdgeWalk<kPath, test::RecordingBall> walk(test::RecordingBall{&far, &seen});
   walk.begin(*map, path, [&](NodeId n) { return search->edge_into(n); }, 0.05);
   int asked = 0;
   bool allow = false;
@@ -178,11 +135,11 @@ TEST_CASE("the edge walk allocates nothing") {
   Rng rng(5);
   auto map = std::make_unique<TestMap>();
   auto search = std::make_unique<TestSearch>();
-  random_roadmap(rng, *map, 40, 120);
-  Ball ball;
+  test::random_roadmap(rng, *map, 40, 120);
+  test::Ball ball;
   ball.centre = DofVector::Constant(3, 0.5);
   ball.radius = 0.2;
-  auto walk = std::make_unique<EdgeWalk<kPath, PlainBall>>(PlainBall{&ball});
+  auto walk = std::make_unique<EdgeWalk<kPath, test::PlainBall>>(test::PlainBall{&ball});
   auto path = std::make_unique<NodePath<kPath>>();
   int rounds = 0;
   test::CountAllocations counter;

@@ -3,70 +3,24 @@
 #include <doctest/doctest.h>
 
 #include <cstring>
-#include <map>
 #include <memory>
 #include <set>
 #include <vector>
 
 #include "alloc_counter.hpp"
-#include "graph_reference.hpp"
 #include "handplan/planner/local_planner.hpp"
 #include "handplan/planner/path_sweep.hpp"
 #include "handplan/planner/search.hpp"
+#include "lazy_check_fixtures.hpp"
 #include "test_support.hpp"
 
 using namespace handplan;
 
 namespace {
 
-using TestMap = Roadmap<64, 512>;
+using TestMap = test::LazyTestMap;
 using TestSearch = GraphSearch<TestMap::kMaxNodes>;
 constexpr std::size_t kPath = 64;
-
-// The hidden truth: a point is blocked inside a ball. Every call is recorded
-// (bit patterns), so the tests can compare the points two checkers visit.
-struct Ball {
-  DofVector centre;
-  double radius = 0.0;
-};
-using Key = std::vector<std::uint64_t>;
-Key key_of(const DofVector& q) {
-  Key k(static_cast<std::size_t>(q.size()));
-  for (int i = 0; i < q.size(); ++i) std::memcpy(&k[static_cast<std::size_t>(i)], &q[i], sizeof(double));
-  return k;
-}
-struct RecordingBall {
-  const Ball* ball = nullptr;
-  std::vector<Key>* seen = nullptr;
-  bool operator()(const DofVector& q) const {
-    if (seen != nullptr) seen->push_back(key_of(q));
-    return (q - ball->centre).norm() > ball->radius;
-  }
-};
-// The allocation-free flavour for the counting test.
-struct PlainBall {
-  const Ball* ball = nullptr;
-  bool operator()(const DofVector& q) const noexcept { return (q - ball->centre).norm() > ball->radius; }
-};
-
-void random_roadmap(Rng& rng, TestMap& map, int nodes, int edges) {
-  map.clear();
-  for (int i = 0; i < nodes; ++i) REQUIRE(map.add_node(test::random_config(rng, 3)) == Status::Ok);
-  for (int i = 0; i < edges; ++i) {
-    const auto u = static_cast<NodeId>(rng.below(static_cast<std::uint32_t>(nodes)));
-    const auto v = static_cast<NodeId>((static_cast<std::uint32_t>(u) + 1 +
-                                        rng.below(static_cast<std::uint32_t>(nodes - 1))) %
-                                       static_cast<std::uint32_t>(nodes));
-    if (map.find_edge(u, v) == kNoEdge) REQUIRE(map.connect(u, v) == Status::Ok);
-  }
-}
-
-Ball random_ball(Rng& rng) {
-  Ball b;
-  b.centre = test::random_config(rng, 3);
-  b.radius = rng.uniform(0.05, 0.35);
-  return b;
-}
 
 }  // namespace
 
@@ -78,22 +32,18 @@ TEST_CASE("the path sweep gives each edge the local planner's verdict and checks
   int blocked_total = 0, solved_total = 0, resumed_total = 0;
   for (int c = 0; c < cases; ++c) {
     CAPTURE(c);
-    const int nodes = 2 + static_cast<int>(rng.below(40));
-    random_roadmap(rng, *map, nodes, 3 * nodes);
-    const Ball ball = random_ball(rng);
-    const double resolution = rng.uniform(0.01, 0.1);
-    const NodeId start = 0, goal = static_cast<NodeId>(nodes - 1);
+    const test::LazyCase lc = test::random_lazy_case(rng, *map);
     std::vector<std::int8_t> verified(512, 0);
-    std::vector<Key> seen;
-    PathSweep<kPath, RecordingBall> sweep(RecordingBall{&ball, &seen});
+    std::vector<test::PointKey> seen;
+    PathSweep<kPath, test::RecordingBall> sweep(test::RecordingBall{&lc.ball, &seen});
     // The lazy search's loop: A*, sweep, until a path survives or none is left.
     NodePath<kPath> path;
     bool found = false;
     for (int round = 0; round < 600; ++round) {
-      const SearchResult r = search->astar(*map, start, goal, path);
+      const SearchResult r = search->astar(*map, lc.start, lc.goal, path);
       REQUIRE(r.status == Status::Ok);
       if (!r.found) break;
-      sweep.begin(*map, path, [&](NodeId n) { return search->edge_into(n); }, resolution, verified.data());
+      sweep.begin(*map, path, [&](NodeId n) { return search->edge_into(n); }, lc.resolution, verified.data());
       // Half the cases in allowances of one to three checks: the verdict must not depend on it.
       const std::int64_t allowance = c % 2 == 0 ? 0 : 1 + static_cast<std::int64_t>(rng.below(3));
       SegmentState st = SegmentState::Pending;
@@ -103,7 +53,7 @@ TEST_CASE("the path sweep gives each edge the local planner's verdict and checks
       // Every edge of the path now Valid (Free), or the blocked one Invalid.
       for (std::size_t i = 1; i < path.size(); ++i) {
         const EdgeId e = search->edge_into(path[i]);
-        LocalPlanner<PlainBall> local(PlainBall{&ball}, resolution);
+        LocalPlanner<test::PlainBall> local(test::PlainBall{&lc.ball}, lc.resolution);
         const bool free = local.check_segment(map->config(path[i - 1]), map->config(path[i]), false);
         if (st == SegmentState::Free) CHECK(map->edge_state(e) == EdgeState::Valid);
         if (map->edge_state(e) == EdgeState::Valid) CHECK(free);
@@ -118,26 +68,26 @@ TEST_CASE("the path sweep gives each edge the local planner's verdict and checks
       break;
     }
     // No point checked twice: the verified levels carry over between rounds.
-    const std::set<Key> distinct(seen.begin(), seen.end());
+    const std::set<test::PointKey> distinct(seen.begin(), seen.end());
     CHECK(distinct.size() == seen.size());
     CHECK(static_cast<std::int64_t>(seen.size()) == sweep.checks());
     // Every point is one the local planner checks on some roadmap edge.
-    std::set<Key> planner_points;
+    std::set<test::PointKey> planner_points;
     for (EdgeId e = 0; e < map->edge_count(); ++e) {
-      std::vector<Key> pts;
-      LocalPlanner<RecordingBall> local(RecordingBall{&ball, &pts}, resolution);
+      std::vector<test::PointKey> pts;
+      LocalPlanner<test::RecordingBall> local(test::RecordingBall{&lc.ball, &pts}, lc.resolution);
       SegmentProgress progress;
       local.begin_segment(progress, map->config(map->edge(e).u), map->config(map->edge(e).v), false);
       while (local.advance_segment(progress, 1) == SegmentState::Pending) {
       }
       // Also the reverse direction: a path may run an edge either way.
-      LocalPlanner<RecordingBall> back(RecordingBall{&ball, &pts}, resolution);
+      LocalPlanner<test::RecordingBall> back(test::RecordingBall{&lc.ball, &pts}, lc.resolution);
       back.begin_segment(progress, map->config(map->edge(e).v), map->config(map->edge(e).u), false);
       while (back.advance_segment(progress, 1) == SegmentState::Pending) {
       }
       planner_points.insert(pts.begin(), pts.end());
     }
-    for (const Key& k : seen) CHECK(planner_points.count(k) == 1);
+    for (const test::PointKey& k : seen) CHECK(planner_points.count(k) == 1);
     solved_total += found ? 1 : 0;
   }
   // The sweep exercised both outcomes and the resumption.
@@ -161,16 +111,16 @@ TEST_CASE("the path sweep checks every edge's midpoint before any quarter point"
   NodePath<kPath> path;
   REQUIRE(search->astar(*map, 0, 4, path).found);
   REQUIRE(path.size() == 5);
-  Ball nothing;
+  test::Ball nothing;
   nothing.centre = DofVector::Constant(2, 10.0);
-  std::vector<Key> seen;
+  std::vector<test::PointKey> seen;
   std::vector<std::int8_t> verified(512, 0);
-  PathSweep<kPath, RecordingBall> sweep(RecordingBall{&nothing, &seen});
+  PathSweep<kPath, test::RecordingBall> sweep(test::RecordingBall{&nothing, &seen});
   sweep.begin(*map, path, [&](NodeId n) { return search->edge_into(n); }, 0.07, verified.data());
   REQUIRE(sweep.advance(*map, 0) == SegmentState::Free);
   // 3 unchecked edges x (1 midpoint + 2 quarter points); the midpoints first, in path order.
   REQUIRE(seen.size() == 9);
-  auto x_of = [](const Key& k) {
+  auto x_of = [](const test::PointKey& k) {
     double x;
     std::memcpy(&x, &k[0], sizeof x);
     return x;
@@ -187,12 +137,12 @@ TEST_CASE("the path sweep checks every edge's midpoint before any quarter point"
   // edges had all their levels checked, so they are Valid.
   for (int i = 0; i < 4; ++i) map->set_edge_state(map->find_edge(i, i + 1), EdgeState::Unchecked);
   std::fill(verified.begin(), verified.end(), std::int8_t{0});
-  Ball at_last;
+  test::Ball at_last;
   at_last.centre = DofVector::Zero(2);
   at_last.centre[0] = 0.9375;
   at_last.radius = 0.01;
   seen.clear();
-  PathSweep<kPath, RecordingBall> blocked(RecordingBall{&at_last, &seen});
+  PathSweep<kPath, test::RecordingBall> blocked(test::RecordingBall{&at_last, &seen});
   REQUIRE(search->astar(*map, 0, 4, path).found);
   blocked.begin(*map, path, [&](NodeId n) { return search->edge_into(n); }, 0.07, verified.data());
   REQUIRE(blocked.advance(*map, 0) == SegmentState::Blocked);
@@ -215,11 +165,11 @@ TEST_CASE("the path sweep refuses a segment the local planner refuses, without c
   auto search = std::make_unique<TestSearch>();
   NodePath<kPath> path;
   REQUIRE(search->astar(*map, 0, 1, path).found);
-  Ball nothing;
+  test::Ball nothing;
   nothing.centre = DofVector::Constant(2, 10.0);
-  std::vector<Key> seen;
+  std::vector<test::PointKey> seen;
   std::vector<std::int8_t> verified(512, 0);
-  PathSweep<kPath, RecordingBall> sweep(RecordingBall{&nothing, &seen});
+  PathSweep<kPath, test::RecordingBall> sweep(test::RecordingBall{&nothing, &seen});
   // 1 / 2^20 > 1e-7: deeper than kMaxBisectionDepth.
   sweep.begin(*map, path, [&](NodeId n) { return search->edge_into(n); }, 1e-7, verified.data());
   CHECK(sweep.advance(*map, 0) == SegmentState::Blocked);
@@ -233,11 +183,11 @@ TEST_CASE("the path sweep allocates nothing") {
   auto map = std::make_unique<TestMap>();
   auto search = std::make_unique<TestSearch>();
   auto path = std::make_unique<NodePath<kPath>>();
-  random_roadmap(rng, *map, 60, 240);
-  const Ball ball = random_ball(rng);
+  test::random_roadmap(rng, *map, 60, 240);
+  const test::Ball ball = test::random_ball(rng);
   auto verified = std::make_unique<std::array<std::int8_t, 512>>();
   verified->fill(0);
-  auto sweep = std::make_unique<PathSweep<kPath, PlainBall>>(PlainBall{&ball});
+  auto sweep = std::make_unique<PathSweep<kPath, test::PlainBall>>(test::PlainBall{&ball});
   long allocations = 0;
   int rounds = 0;
   {

@@ -6,6 +6,13 @@
 
 namespace handplan::test {
 
+// dim coordinates, each uniform in [0, 1) (normalized planning coordinates).
+inline DofVector random_config(Rng& rng, int dim) {
+  DofVector q(dim);
+  for (int i = 0; i < dim; ++i) q[i] = rng.uniform();
+  return q;
+}
+
 // Every DOF uniform in its joint range.
 inline DofVector uniform_in_ranges(const RobotModel& robot, Rng& rng) {
   DofVector q(robot.dof_count);
