@@ -22,6 +22,14 @@ namespace {
 
 std::string scenario_path(const char* name) { return test::source_dir() + "/config/scenarios/" + name + ".json"; }
 
+// A planner of type P, initialized for the scenario's robot and scene.
+template <class P>
+std::unique_ptr<P> initialized(const io::ScenarioFile& s) {
+  auto planner = std::make_unique<P>();
+  REQUIRE(planner->init(s.robot.get(), s.scene.get()) == Status::Ok);
+  return planner;
+}
+
 PlanRequest request_for(const io::ScenarioFile& s, std::uint64_t seed, EdgeMode mode) {
   PlanRequest r;
   r.start = s.start.q;
@@ -63,8 +71,7 @@ struct JStats {
 
 JStats sweep(const char* name, EdgeMode mode, int runs) {
   const io::ScenarioFile s = io::load_scenario(scenario_path(name));
-  auto planner = std::make_unique<PmdPlanner<>>();
-  REQUIRE(planner->init(s.robot.get(), s.scene.get()) == Status::Ok);
+  auto planner = initialized<PmdPlanner<>>(s);
   auto result = std::make_unique<PlanResult>();
   JStats st;
   for (int seed = 1; seed <= runs; ++seed) {
@@ -230,10 +237,8 @@ TEST_CASE("the lazy edge order changes the checks, not the plans") {
 
 TEST_CASE("the same seed gives the same path, bit for bit, step() equals plan()") {
   const io::ScenarioFile s = io::load_scenario(scenario_path("iros09-scenario2"));
-  auto a = std::make_unique<PmdPlanner<>>();
-  auto b = std::make_unique<PmdPlanner<>>();
-  REQUIRE(a->init(s.robot.get(), s.scene.get()) == Status::Ok);
-  REQUIRE(b->init(s.robot.get(), s.scene.get()) == Status::Ok);
+  auto a = initialized<PmdPlanner<>>(s);
+  auto b = initialized<PmdPlanner<>>(s);
   auto ra = std::make_unique<PlanResult>();
   auto rb = std::make_unique<PlanResult>();
   const PlanRequest req = request_for(s, 42, EdgeMode::Lazy);
@@ -267,8 +272,7 @@ TEST_CASE("the same seed gives the same path, bit for bit, step() equals plan()"
 
 TEST_CASE("bad queries get their own status") {
   const io::ScenarioFile s = io::load_scenario(scenario_path("iros09-scenario1"));
-  auto planner = std::make_unique<PmdPlanner<>>();
-  REQUIRE(planner->init(s.robot.get(), s.scene.get()) == Status::Ok);
+  auto planner = initialized<PmdPlanner<>>(s);
   auto result = std::make_unique<PlanResult>();
   const RobotModel& r = *s.robot;
   const int a = r.arm_dofs;
@@ -313,8 +317,7 @@ TEST_CASE("bad queries get their own status") {
 
 TEST_CASE("a roadmap too small for the query gives capacity_exhausted") {
   const io::ScenarioFile s = io::load_scenario(scenario_path("iros09-scenario2"));
-  auto planner = std::make_unique<PmdPlanner<>>();
-  REQUIRE(planner->init(s.robot.get(), s.scene.get()) == Status::Ok);
+  auto planner = initialized<PmdPlanner<>>(s);
   auto result = std::make_unique<PlanResult>();
   PlanRequest req = request_for(s, 1, EdgeMode::Lazy);
   req.params.max_nodes = 20;
@@ -324,8 +327,7 @@ TEST_CASE("a roadmap too small for the query gives capacity_exhausted") {
   CHECK(planner->plan(req, *result) == Status::Ok);
   CHECK(result->solved);
   // The template capacity too, not only the run-time cap.
-  auto tiny = std::make_unique<PmdPlanner<16, 64>>();
-  REQUIRE(tiny->init(s.robot.get(), s.scene.get()) == Status::Ok);
+  auto tiny = initialized<PmdPlanner<16, 64>>(s);
   req.params.max_nodes = 0;
   CHECK(tiny->plan(req, *result) == Status::CapacityExhausted);
 }
@@ -334,12 +336,9 @@ TEST_CASE("planning allocates nothing (every planner, both scenarios)") {
   REQUIRE(test::allocation_counting_available());
   for (const char* name : {"iros09-scenario1", "iros09-scenario2"}) {
     const io::ScenarioFile s = io::load_scenario(scenario_path(name));
-    auto pmd = std::make_unique<PmdPlanner<>>();
-    auto prm = std::make_unique<PrmPlanner<>>();
-    auto rrt = std::make_unique<RrtConnectPlanner<>>();
-    REQUIRE(pmd->init(s.robot.get(), s.scene.get()) == Status::Ok);
-    REQUIRE(prm->init(s.robot.get(), s.scene.get()) == Status::Ok);
-    REQUIRE(rrt->init(s.robot.get(), s.scene.get()) == Status::Ok);
+    auto pmd = initialized<PmdPlanner<>>(s);
+    auto prm = initialized<PrmPlanner<>>(s);
+    auto rrt = initialized<RrtConnectPlanner<>>(s);
     auto result = std::make_unique<PlanResult>();
     const PlanRequest lazy = request_for(s, 3, EdgeMode::Lazy);
     const PlanRequest paper = request_for(s, 3, EdgeMode::Paper);
@@ -363,10 +362,8 @@ TEST_CASE("every planner's path is valid and ends exactly at start and goal") {
   for (const char* name : {"iros09-scenario1", "iros09-scenario2"}) {
     CAPTURE(name);
     const io::ScenarioFile s = io::load_scenario(scenario_path(name));
-    auto prm = std::make_unique<PrmPlanner<>>();
-    auto rrt = std::make_unique<RrtConnectPlanner<>>();
-    REQUIRE(prm->init(s.robot.get(), s.scene.get()) == Status::Ok);
-    REQUIRE(rrt->init(s.robot.get(), s.scene.get()) == Status::Ok);
+    auto prm = initialized<PrmPlanner<>>(s);
+    auto rrt = initialized<RrtConnectPlanner<>>(s);
     auto result = std::make_unique<PlanResult>();
     for (int seed = 1; seed <= std::max(2, test::sweep_count(100) / 20); ++seed) {
       if (rrt->plan(request_for(s, static_cast<std::uint64_t>(seed), EdgeMode::Lazy), *result) == Status::Ok) {
@@ -382,12 +379,9 @@ TEST_CASE("every planner's path is valid and ends exactly at start and goal") {
 TEST_CASE("every planner refuses an edge resolution coarser than the robot's bound, and a negative smoothing count") {
   const io::ScenarioFile s = io::load_scenario(scenario_path("iros09-scenario1"));
   REQUIRE(s.robot->max_edge_resolution == 0.01);  // sah_arm3: its default edge resolution
-  auto pmd = std::make_unique<PmdPlanner<>>();
-  auto prm = std::make_unique<PrmPlanner<>>();
-  auto rrt = std::make_unique<RrtConnectPlanner<>>();
-  REQUIRE(pmd->init(s.robot.get(), s.scene.get()) == Status::Ok);
-  REQUIRE(prm->init(s.robot.get(), s.scene.get()) == Status::Ok);
-  REQUIRE(rrt->init(s.robot.get(), s.scene.get()) == Status::Ok);
+  auto pmd = initialized<PmdPlanner<>>(s);
+  auto prm = initialized<PrmPlanner<>>(s);
+  auto rrt = initialized<RrtConnectPlanner<>>(s);
   auto result = std::make_unique<PlanResult>();
   for (double resolution : {10.0, 0.0100001, std::numeric_limits<double>::infinity(), -0.01, 0.0}) {
     CAPTURE(resolution);
@@ -411,12 +405,9 @@ TEST_CASE("every planner refuses an edge resolution coarser than the robot's bou
 
 TEST_CASE("max_checks bounds the smoothing too: the path is returned as smoothed so far") {
   const io::ScenarioFile s = io::load_scenario(scenario_path("iros09-scenario1"));
-  auto pmd = std::make_unique<PmdPlanner<>>();
-  auto prm = std::make_unique<PrmPlanner<>>();
-  auto rrt = std::make_unique<RrtConnectPlanner<>>();
-  REQUIRE(pmd->init(s.robot.get(), s.scene.get()) == Status::Ok);
-  REQUIRE(prm->init(s.robot.get(), s.scene.get()) == Status::Ok);
-  REQUIRE(rrt->init(s.robot.get(), s.scene.get()) == Status::Ok);
+  auto pmd = initialized<PmdPlanner<>>(s);
+  auto prm = initialized<PrmPlanner<>>(s);
+  auto rrt = initialized<RrtConnectPlanner<>>(s);
   auto result = std::make_unique<PlanResult>();
   for (std::uint64_t seed = 1; seed <= static_cast<std::uint64_t>(std::max(2, test::sweep_count(10) / 3)); ++seed) {
     CAPTURE(seed);
