@@ -160,15 +160,24 @@ double extent_scale(const std::vector<Vec3>& pts) {
 }
 
 // ---- quickhull --------------------------------------------------------------------
+// A point set without a solid hull (fewer than 4 points, coincident, collinear
+// or coplanar, or numerical trouble) is an outcome, not an error: error()
+// names it, and the callers that need a solid decide what it means.
 class QuickHull {
  public:
   explicit QuickHull(const std::vector<Vec3>& pts) : p_(pts) {
-    if (pts.size() < 4) fail("convex hull: fewer than 4 points");
+    if (pts.size() < 4) {
+      error_ = "convex hull: fewer than 4 points";
+      return;
+    }
     double spread = 0.0;
     for (const Vec3& q : pts) spread = std::max(spread, (q - pts[0]).cwiseAbs().maxCoeff());
     eps_ = 1e-9 * std::max(extent_scale(pts), spread);
-    build();
+    error_ = build();
   }
+
+  // Why the points have no solid hull; null when they have one.
+  const char* error() const { return error_; }
 
   Polytope result() const {
     std::map<int, int> index;  // input index -> output index, ascending
@@ -201,19 +210,21 @@ class QuickHull {
   Face& face(int i) { return faces_[static_cast<std::size_t>(i)]; }
   double dist(int f, int i) const { return faces_[static_cast<std::size_t>(f)].n.dot(pt(i)) - faces_[static_cast<std::size_t>(f)].d; }
 
+  // The new face's index, or -1 when its three points are collinear.
   int add_face(int a, int b, int c) {
     Face f;
     f.v = {a, b, c};
     const Vec3 n = (pt(b) - pt(a)).cross(pt(c) - pt(a));
     const double len = n.norm();
-    if (!(len > 0.0)) fail("convex hull: degenerate face");
+    if (!(len > 0.0)) return -1;
     f.n = n / len;
     f.d = f.n.dot((pt(a) + pt(b) + pt(c)) / 3.0);
     faces_.push_back(std::move(f));
     return to_int(faces_.size()) - 1;
   }
 
-  void initial_simplex(std::array<int, 4>& s) {
+  // Four points spanning a solid, or why there are none.
+  const char* initial_simplex(std::array<int, 4>& s) {
     const int n = to_int(p_.size());
     std::array<int, 6> ext{};
     for (int k = 0; k < 3; ++k) {
@@ -235,7 +246,7 @@ class QuickHull {
           s[1] = b;
         }
       }
-    if (std::sqrt(best) <= eps_) fail("convex hull: all points coincide");
+    if (std::sqrt(best) <= eps_) return "convex hull: all points coincide";
     const Vec3 u = (pt(s[1]) - pt(s[0])).normalized();
     best = -1.0;
     for (int i = 0; i < n; ++i) {
@@ -246,7 +257,7 @@ class QuickHull {
         s[2] = i;
       }
     }
-    if (std::sqrt(best) <= eps_) fail("convex hull: points are collinear");
+    if (std::sqrt(best) <= eps_) return "convex hull: points are collinear";
     const Vec3 nrm = (pt(s[1]) - pt(s[0])).cross(pt(s[2]) - pt(s[0])).normalized();
     best = -1.0;
     for (int i = 0; i < n; ++i) {
@@ -256,8 +267,9 @@ class QuickHull {
         s[3] = i;
       }
     }
-    if (best <= eps_) fail("convex hull: points are coplanar");
+    if (best <= eps_) return "convex hull: points are coplanar";
     if (nrm.dot(pt(s[3]) - pt(s[0])) > 0.0) std::swap(s[1], s[2]);
+    return nullptr;
   }
 
   void link(int f, int g) {
@@ -273,13 +285,20 @@ class QuickHull {
         }
   }
 
-  void build() {
+  static constexpr const char* kDegenerateFace = "convex hull: degenerate face";
+
+  // Builds the hull; returns why it cannot (null when it did).
+  const char* build() {
     std::array<int, 4> s{};
-    initial_simplex(s);
+    if (const char* why = initial_simplex(s)) return why;
     const int f0 = add_face(s[0], s[1], s[2]);
+    if (f0 < 0) return kDegenerateFace;
     const int f1 = add_face(s[0], s[3], s[1]);
+    if (f1 < 0) return kDegenerateFace;
     const int f2 = add_face(s[1], s[3], s[2]);
+    if (f2 < 0) return kDegenerateFace;
     const int f3 = add_face(s[2], s[3], s[0]);
+    if (f3 < 0) return kDegenerateFace;
     const std::array<int, 4> init{{f0, f1, f2, f3}};
     for (std::size_t i = 0; i < 4; ++i)
       for (std::size_t j = i + 1; j < 4; ++j) link(init[i], init[j]);
@@ -292,11 +311,16 @@ class QuickHull {
           break;
         }
     }
-    for (std::size_t fi = 0; fi < faces_.size(); ++fi)
-      if (faces_[fi].alive && !faces_[fi].outside.empty()) add_point(to_int(fi));
+    for (std::size_t fi = 0; fi < faces_.size(); ++fi) {
+      if (faces_[fi].alive && !faces_[fi].outside.empty()) {
+        if (const char* why = add_point(to_int(fi))) return why;
+      }
+    }
+    return nullptr;
   }
 
-  void add_point(int start) {
+  // Adds the farthest point outside face `start`; returns why it cannot (null when it did).
+  const char* add_point(int start) {
     int eye = -1;
     double far = -1.0;
     for (int i : face(start).outside) {
@@ -334,19 +358,20 @@ class QuickHull {
     std::vector<int> created;
     for (const Edge& h : horizon) {
       const int nf = add_face(h.a, h.b, eye);
+      if (nf < 0) return kDegenerateFace;
       created.push_back(nf);
       face(nf).nbr[0] = h.across;
       Face& across = face(h.across);
       for (std::size_t j = 0; j < 3; ++j)
         if (across.v[j] == h.b && across.v[(j + 1) % 3] == h.a) across.nbr[j] = nf;
       if (!by_start.emplace(h.a, nf).second || !by_end.emplace(h.b, nf).second)
-        fail("convex hull: horizon is not a simple loop (numerical trouble)");
+        return "convex hull: horizon is not a simple loop (numerical trouble)";
     }
     for (int nf : created) {
       Face& F = face(nf);
       const auto s = by_start.find(F.v[1]);
       const auto e = by_end.find(F.v[0]);
-      if (s == by_start.end() || e == by_end.end()) fail("convex hull: open horizon (numerical trouble)");
+      if (s == by_start.end() || e == by_end.end()) return "convex hull: open horizon (numerical trouble)";
       F.nbr[1] = s->second;
       F.nbr[2] = e->second;
     }
@@ -364,9 +389,11 @@ class QuickHull {
           face(nf).outside.push_back(i);
           break;
         }
+    return nullptr;
   }
 
   const std::vector<Vec3>& p_;
+  const char* error_ = nullptr;
   double eps_ = 0.0;
   std::vector<Face> faces_;
   int mark_ = 0;
@@ -633,7 +660,20 @@ Mesh transformed(const Mesh& mesh, double scale, const Pose& pose) {
 
 // ---- polytopes ----------------------------------------------------------------------
 
-Polytope convex_hull(const std::vector<Vec3>& points) { return QuickHull(points).result(); }
+Polytope convex_hull(const std::vector<Vec3>& points) {
+  const QuickHull qh(points);
+  if (qh.error() != nullptr) fail(qh.error());
+  return qh.result();
+}
+
+std::optional<Polytope> solid_hull(const std::vector<Vec3>& points, std::string* why) {
+  const QuickHull qh(points);
+  if (qh.error() != nullptr) {
+    if (why != nullptr) *why = qh.error();
+    return std::nullopt;
+  }
+  return qh.result();
+}
 
 double distance_outside(const Polytope& hull, const Vec3& q) { return PreparedHull(hull).distance(q); }
 
@@ -671,90 +711,82 @@ bool is_closed(const Polytope& hull) {
 
 // ---- reduction ----------------------------------------------------------------------
 
-ReducedHull reduce_hull(const std::vector<Vec3>& points, int max_vertices, double tolerance, bool exchange) {
-  if (max_vertices < 4) fail("reduce_hull: max_vertices must be at least 4");
-  const Polytope full = convex_hull(points);
-  const std::vector<Vec3>& cand = full.vertices;  // enough: distance to a convex set is convex
-  std::vector<int> chosen;                         // indices into cand
-  auto add = [&](int i) {
-    if (std::find(chosen.begin(), chosen.end(), i) == chosen.end()) chosen.push_back(i);
-  };
-  const Mat3 axes = principal_axes(cand);
-  for (int k = 0; k < 3; ++k) {
-    int lo = 0, hi = 0;
-    for (int i = 1; i < to_int(cand.size()); ++i) {
-      const double s = axes.col(k).dot(cand[static_cast<std::size_t>(i)]);
-      if (s < axes.col(k).dot(cand[static_cast<std::size_t>(lo)])) lo = i;
-      if (s > axes.col(k).dot(cand[static_cast<std::size_t>(hi)])) hi = i;
-    }
-    add(lo);
-    add(hi);
-  }
-  auto positions = [&](const std::vector<int>& ids) {
+namespace {
+
+// The reduction works on the full hull's vertices (the candidates: enough,
+// since the distance to a convex set is convex) and on subsets of them, kept
+// as indices into the candidates.
+class HullReduction {
+ public:
+  explicit HullReduction(const std::vector<Vec3>& candidates) : cand_(candidates), order_(candidates.size()) {}
+
+  const Vec3& candidate(int i) const { return cand_[static_cast<std::size_t>(i)]; }
+
+  std::vector<Vec3> positions(const std::vector<int>& ids) const {
     std::vector<Vec3> v;
-    for (int i : ids) v.push_back(cand[static_cast<std::size_t>(i)]);
+    for (int i : ids) v.push_back(candidate(i));
     return v;
-  };
-  // The seeds may be flat (a thin plate): add the farthest point off their plane.
-  while (true) {
-    try {
-      (void)convex_hull(positions(chosen));
-      break;
-    } catch (const std::runtime_error&) {
-      if (chosen.size() >= cand.size()) throw;
-      const std::vector<Vec3> s = positions(chosen);
-      Vec3 n = Vec3::Zero();
-      for (std::size_t i = 2; i < s.size() && n.norm() == 0.0; ++i) n = (s[1] - s[0]).cross(s[i] - s[0]);
-      int far = 0;
-      double best = -1.0;
-      for (int i = 0; i < to_int(cand.size()); ++i) {
-        const double d = n.norm() > 0.0 ? std::abs(n.normalized().dot(cand[static_cast<std::size_t>(i)] - s[0]))
-                                        : (cand[static_cast<std::size_t>(i)] - s[0]).norm();
-        if (d > best && std::find(chosen.begin(), chosen.end(), i) == chosen.end()) {
-          best = d;
-          far = i;
-        }
+  }
+
+  // The extreme candidates along each principal axis, without repeats.
+  std::vector<int> principal_extremes() const {
+    std::vector<int> ids;
+    const Mat3 axes = principal_axes(cand_);
+    for (int k = 0; k < 3; ++k) {
+      int lo = 0, hi = 0;
+      for (int i = 1; i < to_int(cand_.size()); ++i) {
+        const double s = axes.col(k).dot(candidate(i));
+        if (s < axes.col(k).dot(candidate(lo))) lo = i;
+        if (s > axes.col(k).dot(candidate(hi))) hi = i;
       }
-      chosen.push_back(far);
+      add_unique(ids, lo);
+      add_unique(ids, hi);
+    }
+    return ids;
+  }
+
+  // Adds candidates off the plane of `ids` until they span a solid (the
+  // extremes of a thin plate may be flat).
+  void make_solid(std::vector<int>& ids) const {
+    std::string why;
+    while (!solid_hull(positions(ids), &why)) {
+      if (ids.size() >= cand_.size()) fail(why);
+      ids.push_back(farthest_off_plane(ids));
     }
   }
-  // Keeps only the indices that are vertices of their hull; returns the hull.
-  auto hull_of = [&](std::vector<int>& ids) {
-    Polytope h = convex_hull(positions(ids));
+
+  // The hull of `ids`, which keeps only the ids that are its vertices; nullopt
+  // (ids unchanged) when they are flat.
+  std::optional<Polytope> hull_of(std::vector<int>& ids) const {
+    std::optional<Polytope> h = solid_hull(positions(ids));
+    if (!h) return h;
     std::vector<int> kept;
     for (int i : ids) {
-      const Vec3& p = cand[static_cast<std::size_t>(i)];
-      if (std::find(h.vertices.begin(), h.vertices.end(), p) != h.vertices.end()) kept.push_back(i);
+      if (std::find(h->vertices.begin(), h->vertices.end(), candidate(i)) != h->vertices.end()) kept.push_back(i);
     }
     ids = kept;
     return h;
-  };
-  // Largest distance of a candidate outside conv(ids) (early out above `bound`);
-  // drops interior ids; infinite when the ids are flat. After the removal of
-  // a vertex the points it held come uncovered: with `focus` (that vertex) the
-  // candidates nearest to it are visited first, so a bad removal fails fast.
-  std::vector<std::size_t> order(cand.size());
-  auto evaluate = [&](std::vector<int>& ids, double bound, std::size_t* far, const Vec3* focus = nullptr) {
-    if (focus != nullptr) {
-      std::vector<double> d2(cand.size());
-      for (std::size_t i = 0; i < cand.size(); ++i) d2[i] = (cand[i] - *focus).squaredNorm();
-      for (std::size_t i = 0; i < cand.size(); ++i) order[i] = i;
-      std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return d2[a] < d2[b]; });
-    }
-    try {
-      return PreparedHull(hull_of(ids)).max_distance(cand, bound, far, focus != nullptr ? &order : nullptr);
-    } catch (const std::runtime_error&) {
-      return std::numeric_limits<double>::infinity();
-    }
-  };
-  // Removes the id whose removal leaves the smallest largest distance.
-  auto remove_best = [&](std::vector<int>& ids) {
+  }
+
+  // Largest distance of a candidate outside conv(ids) (early out above
+  // `bound`, its index in `far`); drops interior ids; infinite when the ids
+  // are flat. After the removal of a vertex the points it held come
+  // uncovered: with `focus` (that vertex) the candidates nearest to it are
+  // visited first, so a bad removal fails fast.
+  double max_distance(std::vector<int>& ids, double bound, std::size_t* far, const Vec3* focus = nullptr) {
+    if (focus != nullptr) sort_order_by_distance_to(*focus);
+    const std::optional<Polytope> h = hull_of(ids);
+    if (!h) return std::numeric_limits<double>::infinity();
+    return PreparedHull(*h).max_distance(cand_, bound, far, focus != nullptr ? &order_ : nullptr);
+  }
+
+  // Removes the id whose removal leaves the smallest largest distance; returns that distance.
+  double remove_best(std::vector<int>& ids) {
     double best = std::numeric_limits<double>::infinity();
     std::vector<int> best_ids = ids;
     for (std::size_t k = 0; k < ids.size(); ++k) {
-      std::vector<int> trial = ids;
-      trial.erase(trial.begin() + static_cast<std::ptrdiff_t>(k));
-      const double e = evaluate(trial, best, nullptr, &cand[static_cast<std::size_t>(ids[k])]);
+      std::vector<int> trial = without(ids, k);
+      const double e = max_distance(trial, best, nullptr, &candidate(ids[k]));
       if (e < best) {
         best = e;
         best_ids = trial;
@@ -762,136 +794,217 @@ ReducedHull reduce_hull(const std::vector<Vec3>& points, int max_vertices, doubl
     }
     ids = best_ids;
     return best;
-  };
+  }
+
   // Moves single vertices to one of their candidate's nearest neighbours while
   // that lowers the total excess sum(max(0, d - target)) over the candidates:
   // unlike the largest distance, the excess also drops when one of several
-  // equally bad places improves. A move only changes distances near the old
-  // and the new position, so a trial is scored on those points and on the
-  // current violators; an accepted move is rescored on every candidate.
-  // Returns the largest distance reached.
-  std::vector<std::vector<int>> neighbours;
-  auto relocate = [&](std::vector<int>& ids, double target) {
-    constexpr std::size_t kNeighbours = 12, kMovable = 8, kStar = 6;
-    if (neighbours.empty()) {
-      neighbours.resize(cand.size());
-      std::vector<int> all(cand.size());
-      for (std::size_t i = 0; i < cand.size(); ++i) all[i] = to_int(i);
-      for (std::size_t i = 0; i < cand.size(); ++i) {
-        std::vector<int> o = all;
-        const std::size_t m = std::min(kNeighbours + 1, o.size());
-        std::partial_sort(o.begin(), o.begin() + static_cast<std::ptrdiff_t>(m), o.end(), [&](int x, int y) {
-          return (cand[static_cast<std::size_t>(x)] - cand[i]).squaredNorm() <
-                 (cand[static_cast<std::size_t>(y)] - cand[i]).squaredNorm();
-        });
-        for (std::size_t k = 0; k < m; ++k)
-          if (o[k] != to_int(i)) neighbours[i].push_back(o[k]);
-      }
-    }
-    auto excess = [&](double d) { return d > target ? d - target : 0.0; };
+  // equally bad places improves. Returns the largest distance reached.
+  double relocate(std::vector<int>& ids, double target) {
+    if (neighbours_.empty()) neighbours_ = nearest_neighbours();
     const int max_moves = 30 * to_int(ids.size());
-    std::vector<double> dist(cand.size());
     for (int move = 0; move <= max_moves; ++move) {
-      // Rescore everything for the current set.
-      Polytope hull;
-      try {
-        hull = hull_of(ids);
-      } catch (const std::runtime_error&) {
-        return std::numeric_limits<double>::infinity();
-      }
-      const PreparedHull current(hull);
-      std::size_t worst_point = 0;
-      std::vector<std::size_t> violators;
-      for (std::size_t i = 0; i < cand.size(); ++i) {
-        dist[i] = current.distance(cand[i]);
-        if (dist[i] > dist[worst_point]) worst_point = i;
-        if (dist[i] > target) violators.push_back(i);
-      }
-      if (violators.empty() || move == max_moves) return dist[worst_point];
-      const Vec3 w = cand[worst_point];
-      std::vector<std::size_t> near(ids.size());
-      for (std::size_t i = 0; i < near.size(); ++i) near[i] = i;
-      const std::size_t movable = std::min(kMovable, near.size());
-      std::partial_sort(near.begin(), near.begin() + static_cast<std::ptrdiff_t>(movable), near.end(),
-                        [&](std::size_t x, std::size_t y) {
-                          return (cand[static_cast<std::size_t>(ids[x])] - w).squaredNorm() <
-                                 (cand[static_cast<std::size_t>(ids[y])] - w).squaredNorm();
-                        });
-      bool moved = false;
-      for (std::size_t a = 0; a < movable && !moved; ++a) {
-        const Vec3 v = cand[static_cast<std::size_t>(ids[near[a]])];
-        // The reach of v's faces: about its kStar-th nearest fellow vertex.
-        std::vector<double> to_others;
-        for (int u : ids) to_others.push_back((cand[static_cast<std::size_t>(u)] - v).norm());
-        std::sort(to_others.begin(), to_others.end());
-        const double reach = 1.5 * to_others[std::min(kStar, to_others.size() - 1)];
-        for (int c : neighbours[static_cast<std::size_t>(ids[near[a]])]) {
-          if (std::find(ids.begin(), ids.end(), c) != ids.end()) continue;
-          std::vector<int> t = ids;
-          t[near[a]] = c;
-          Polytope th;
-          try {
-            th = hull_of(t);
-          } catch (const std::runtime_error&) {
-            continue;
-          }
-          const PreparedHull trial(th);
-          const Vec3& pc = cand[static_cast<std::size_t>(c)];
-          double before = 0.0, after = 0.0;
-          for (std::size_t i = 0; i < cand.size(); ++i) {
-            const bool local = (cand[i] - v).norm() <= reach || (cand[i] - pc).norm() <= reach || dist[i] > target;
-            if (!local) continue;
-            before += excess(dist[i]);
-            after += excess(trial.distance(cand[i]));
-          }
-          if (after < before - 1e-15) {
-            ids = t;
-            moved = true;
-            break;
-          }
-        }
-      }
-      if (!moved) return dist[worst_point];
+      const std::optional<Polytope> hull = hull_of(ids);
+      if (!hull) return std::numeric_limits<double>::infinity();
+      const std::size_t worst_point = score(PreparedHull(*hull));
+      if (!any_above(target) || move == max_moves) return dist_[worst_point];
+      if (!move_one_vertex(ids, candidate(to_int(worst_point)), target)) return dist_[worst_point];
     }
     return std::numeric_limits<double>::infinity();
-  };
-  // 1. Greedy growth, allowed past the budget so the steps below may still meet it.
-  const int growth_cap = std::max(2 * max_vertices, max_vertices + 16);
-  double worst = 0.0;
+  }
+
+  static std::vector<int> without(const std::vector<int>& ids, std::size_t k) {
+    std::vector<int> trial = ids;
+    trial.erase(trial.begin() + static_cast<std::ptrdiff_t>(k));
+    return trial;
+  }
+
+  static void add_unique(std::vector<int>& ids, int i) {
+    if (std::find(ids.begin(), ids.end(), i) == ids.end()) ids.push_back(i);
+  }
+
+ private:
+  static constexpr std::size_t kNeighbours = 12;  // per candidate, the relocation targets
+  static constexpr std::size_t kMovable = 8;      // vertices nearest the worst point tried per move
+  static constexpr std::size_t kStar = 6;         // a vertex's faces reach about its kStar-th nearest fellow
+
+  // The candidate farthest from the plane of `ids` (from their first point
+  // when they are collinear), not yet among them.
+  int farthest_off_plane(const std::vector<int>& ids) const {
+    const std::vector<Vec3> s = positions(ids);
+    Vec3 n = Vec3::Zero();
+    for (std::size_t i = 2; i < s.size() && n.norm() == 0.0; ++i) n = (s[1] - s[0]).cross(s[i] - s[0]);
+    int far = 0;
+    double best = -1.0;
+    for (int i = 0; i < to_int(cand_.size()); ++i) {
+      const double d = n.norm() > 0.0 ? std::abs(n.normalized().dot(candidate(i) - s[0])) : (candidate(i) - s[0]).norm();
+      if (d > best && std::find(ids.begin(), ids.end(), i) == ids.end()) {
+        best = d;
+        far = i;
+      }
+    }
+    return far;
+  }
+
+  void sort_order_by_distance_to(const Vec3& focus) {
+    std::vector<double> d2(cand_.size());
+    for (std::size_t i = 0; i < cand_.size(); ++i) d2[i] = (cand_[i] - focus).squaredNorm();
+    for (std::size_t i = 0; i < cand_.size(); ++i) order_[i] = i;
+    std::sort(order_.begin(), order_.end(), [&](std::size_t a, std::size_t b) { return d2[a] < d2[b]; });
+  }
+
+  // Every candidate's kNeighbours nearest other candidates, nearest first.
+  std::vector<std::vector<int>> nearest_neighbours() const {
+    std::vector<std::vector<int>> table(cand_.size());
+    std::vector<int> all(cand_.size());
+    for (std::size_t i = 0; i < cand_.size(); ++i) all[i] = to_int(i);
+    for (std::size_t i = 0; i < cand_.size(); ++i) {
+      std::vector<int> o = all;
+      const std::size_t m = std::min(kNeighbours + 1, o.size());
+      std::partial_sort(o.begin(), o.begin() + static_cast<std::ptrdiff_t>(m), o.end(), [&](int x, int y) {
+        return (candidate(x) - cand_[i]).squaredNorm() < (candidate(y) - cand_[i]).squaredNorm();
+      });
+      for (std::size_t k = 0; k < m; ++k)
+        if (o[k] != to_int(i)) table[i].push_back(o[k]);
+    }
+    return table;
+  }
+
+  // Every candidate's distance to `hull` into dist_; returns the farthest one.
+  std::size_t score(const PreparedHull& hull) {
+    dist_.resize(cand_.size());
+    std::size_t worst_point = 0;
+    for (std::size_t i = 0; i < cand_.size(); ++i) {
+      dist_[i] = hull.distance(cand_[i]);
+      if (dist_[i] > dist_[worst_point]) worst_point = i;
+    }
+    return worst_point;
+  }
+
+  bool any_above(double target) const {
+    return std::any_of(dist_.begin(), dist_.end(), [&](double d) { return d > target; });
+  }
+
+  // One move: of the kMovable vertices nearest the worst point w, the first
+  // that has a neighbour lowering the excess goes there. False when none does.
+  bool move_one_vertex(std::vector<int>& ids, const Vec3& w, double target) const {
+    std::vector<std::size_t> near(ids.size());
+    for (std::size_t i = 0; i < near.size(); ++i) near[i] = i;
+    const std::size_t movable = std::min(kMovable, near.size());
+    std::partial_sort(near.begin(), near.begin() + static_cast<std::ptrdiff_t>(movable), near.end(),
+                      [&](std::size_t x, std::size_t y) {
+                        return (candidate(ids[x]) - w).squaredNorm() < (candidate(ids[y]) - w).squaredNorm();
+                      });
+    for (std::size_t a = 0; a < movable; ++a) {
+      if (move_vertex(ids, near[a], target)) return true;
+    }
+    return false;
+  }
+
+  // Moves ids[slot] to the first of its candidate's neighbours (not already a
+  // vertex) whose hull lowers the excess; false when none does.
+  bool move_vertex(std::vector<int>& ids, std::size_t slot, double target) const {
+    const Vec3 v = candidate(ids[slot]);
+    const double reach = face_reach(ids, v);
+    for (int c : neighbours_[static_cast<std::size_t>(ids[slot])]) {
+      if (std::find(ids.begin(), ids.end(), c) != ids.end()) continue;
+      std::vector<int> t = ids;
+      t[slot] = c;
+      const std::optional<Polytope> th = hull_of(t);
+      if (!th) continue;
+      if (lowers_excess(PreparedHull(*th), v, candidate(c), reach, target)) {
+        ids = t;
+        return true;
+      }
+    }
+    return false;
+  }
+
+  // How far the faces at vertex v reach: 1.5 times the distance to its kStar-th nearest fellow vertex.
+  double face_reach(const std::vector<int>& ids, const Vec3& v) const {
+    std::vector<double> to_others;
+    for (int u : ids) to_others.push_back((candidate(u) - v).norm());
+    std::sort(to_others.begin(), to_others.end());
+    return 1.5 * to_others[std::min(kStar, to_others.size() - 1)];
+  }
+
+  // A move from v to pc only changes distances near the two positions, so the
+  // trial hull is scored on those points and on the current violators (dist_
+  // holds the current distances).
+  bool lowers_excess(const PreparedHull& trial, const Vec3& v, const Vec3& pc, double reach, double target) const {
+    auto excess = [&](double d) { return d > target ? d - target : 0.0; };
+    double before = 0.0, after = 0.0;
+    for (std::size_t i = 0; i < cand_.size(); ++i) {
+      const bool local = (cand_[i] - v).norm() <= reach || (cand_[i] - pc).norm() <= reach || dist_[i] > target;
+      if (!local) continue;
+      before += excess(dist_[i]);
+      after += excess(trial.distance(cand_[i]));
+    }
+    return after < before - 1e-15;
+  }
+
+  const std::vector<Vec3>& cand_;
+  std::vector<std::size_t> order_;             // the visiting order of max_distance with a focus
+  std::vector<std::vector<int>> neighbours_;   // nearest_neighbours(), made at the first relocation
+  std::vector<double> dist_;                   // the candidates' distances to the current hull (relocate)
+};
+
+// 1. Greedy growth: adds the farthest candidate until all are within the
+// tolerance, allowed past the budget (up to growth_cap) so the steps below
+// may still meet it. Returns the largest distance reached.
+double grow(HullReduction& r, std::vector<int>& chosen, double tolerance, int growth_cap) {
   while (true) {
     std::size_t far = 0;
-    worst = evaluate(chosen, std::numeric_limits<double>::infinity(), &far);
-    if (worst <= tolerance || to_int(chosen.size()) >= growth_cap) break;
+    const double worst = r.max_distance(chosen, std::numeric_limits<double>::infinity(), &far);
+    if (worst <= tolerance || to_int(chosen.size()) >= growth_cap) return worst;
     const std::size_t before = chosen.size();
-    add(to_int(far));
+    HullReduction::add_unique(chosen, to_int(far));
     if (chosen.size() == before) fail("reduce_hull: the farthest point is already a vertex (numerical trouble)");
   }
-  if (worst <= tolerance) {
-    // 2. Prune: drop every vertex the tolerance does not need (seeds first).
-    std::size_t k = 0;
-    while (k < chosen.size() && chosen.size() > 4) {
-      std::vector<int> trial = chosen;
-      trial.erase(trial.begin() + static_cast<std::ptrdiff_t>(k));
-      if (evaluate(trial, tolerance, nullptr, &cand[static_cast<std::size_t>(chosen[k])]) <= tolerance)
-        chosen = trial;
-      else
-        ++k;
-    }
-    // 3. Remove and relocate: drop the least needed vertex, then move single
-    // vertices to nearby candidates (relocate) until the tolerance holds
-    // again with one vertex fewer; stop at the first failure. Farthest-point
-    // insertion leaves uneven gaps on round surfaces; this evens them out.
-    // (Not far above the budget: there it cannot rescue the piece, which gets cut.)
-    while (exchange && chosen.size() > 4 && 2 * chosen.size() <= 3 * static_cast<std::size_t>(max_vertices)) {
-      std::vector<int> trial = chosen;
-      double e = remove_best(trial);
-      if (e > tolerance) e = relocate(trial, tolerance);
-      if (e > tolerance) break;
+}
+
+// 2. Prune: drops every vertex the tolerance does not need (seeds first).
+void prune(HullReduction& r, std::vector<int>& chosen, double tolerance) {
+  std::size_t k = 0;
+  while (k < chosen.size() && chosen.size() > 4) {
+    std::vector<int> trial = HullReduction::without(chosen, k);
+    if (r.max_distance(trial, tolerance, nullptr, &r.candidate(chosen[k])) <= tolerance)
       chosen = trial;
-    }
+    else
+      ++k;
+  }
+}
+
+// 3. Remove and relocate: drops the least needed vertex, then moves single
+// vertices to nearby candidates until the tolerance holds again with one
+// vertex fewer; stops at the first failure. Farthest-point insertion leaves
+// uneven gaps on round surfaces; this evens them out. (Not far above the
+// budget: there it cannot rescue the piece, which gets cut.)
+void exchange_vertices(HullReduction& r, std::vector<int>& chosen, int max_vertices, double tolerance) {
+  while (chosen.size() > 4 && 2 * chosen.size() <= 3 * static_cast<std::size_t>(max_vertices)) {
+    std::vector<int> trial = chosen;
+    double e = r.remove_best(trial);
+    if (e > tolerance) e = r.relocate(trial, tolerance);
+    if (e > tolerance) return;
+    chosen = trial;
+  }
+}
+
+}  // namespace
+
+ReducedHull reduce_hull(const std::vector<Vec3>& points, int max_vertices, double tolerance, bool exchange) {
+  if (max_vertices < 4) fail("reduce_hull: max_vertices must be at least 4");
+  const Polytope full = convex_hull(points);
+  HullReduction r(full.vertices);
+  std::vector<int> chosen = r.principal_extremes();
+  r.make_solid(chosen);
+  const int growth_cap = std::max(2 * max_vertices, max_vertices + 16);
+  if (grow(r, chosen, tolerance, growth_cap) <= tolerance) {
+    prune(r, chosen, tolerance);
+    if (exchange) exchange_vertices(r, chosen, max_vertices, tolerance);
   }
   ReducedHull out;
-  const Polytope h = hull_of(chosen);
+  const Polytope h = convex_hull(r.positions(chosen));
   out.vertices = h.vertices;
   out.max_outside = max_distance_outside(h, points);
   out.within_tolerance = out.max_outside <= tolerance && to_int(out.vertices.size()) <= max_vertices;
@@ -1154,11 +1267,9 @@ std::vector<Cut> candidate_cuts(const Mesh& mesh, int first, int last) {
     for (int q = first; q <= last; ++q) {
       const double offset = lo + (hi - lo) * q / 20.0;
       const Split sp = split_by_plane(mesh, n, offset);
-      try {
-        cuts.push_back({n, offset, volume(convex_hull(sp.below.vertices)) + volume(convex_hull(sp.above.vertices))});
-      } catch (const std::runtime_error&) {
-        // a flat or empty side: not a useful cut
-      }
+      const std::optional<Polytope> below = solid_hull(sp.below.vertices);
+      const std::optional<Polytope> above = solid_hull(sp.above.vertices);
+      if (below && above) cuts.push_back({n, offset, volume(*below) + volume(*above)});  // else a flat or empty side
     }
   }
   if (cuts.empty()) fail("split: no plane cuts the mesh into two solid parts");

@@ -8,6 +8,7 @@
 
 #include <array>
 #include <istream>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -57,6 +58,10 @@ struct Polytope {
 // Convex hull (quickhull). Points within ~1e-9 of the scale of the input from
 // the hull are treated as on it. Throws for fewer than 4 points or a flat set.
 Polytope convex_hull(const std::vector<Vec3>& points);
+
+// The same hull, or nullopt (and in `why` the reason) when the points span no
+// solid: fewer than 4, coincident, collinear or coplanar.
+std::optional<Polytope> solid_hull(const std::vector<Vec3>& points, std::string* why = nullptr);
 
 // Exact Euclidean distance from q to the polytope (0 inside or on it): the
 // nearest boundary triangle when q is outside any face plane.
