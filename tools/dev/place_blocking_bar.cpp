@@ -3,7 +3,7 @@
 // within ρ of the line, while leaving postures of SC^2 free there: the
 // property that makes the paper's scenario 2 (docs/SCENARIOS.md). Each
 // candidate that passes the grid test is confirmed with FIND PATH.
-//   scenario_lab2 BASE.json --out2 S2.json --out1 S1.json [--tries N] [--seeds K] [--seed S]
+//   place_blocking_bar BASE.json --out2 S2.json --out1 S1.json [--tries N] [--seeds K] [--seed S]
 #include <CLI/CLI.hpp>
 
 #include <cstdio>
