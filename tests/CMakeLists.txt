@@ -48,8 +48,8 @@ endfunction()
 
 handplan_test_suite(geometry LIBS handplan::geometry)
 if(HANDPLAN_BUILD_TOOLS)
-  handplan_test_suite(planner LIBS handplan::planner handplan_io)
-  handplan_test_suite(tools LIBS handplan_io)
+  handplan_test_suite(planner LIBS handplan::planner handplan_io handplan_planning)
+  handplan_test_suite(tools LIBS handplan_io handplan_fitting handplan_planning handplan_metrics)
   # The CLI tests start the handplan command through a shell; in a cross build
   # it is a target binary, so it runs through the same emulator as the tests.
   list(JOIN CMAKE_CROSSCOMPILING_EMULATOR " " _hp_emulator)
@@ -77,7 +77,7 @@ if(HANDPLAN_BUILD_TOOLS)
   # The importers (tools/import/): only where they are built.
   if(TARGET handplan_import)
     find_package(tinyxml2 REQUIRED)
-    handplan_test_suite(import LIBS handplan_import tinyxml2::tinyxml2)
+    handplan_test_suite(import LIBS handplan_import handplan_planning tinyxml2::tinyxml2)
     target_compile_definitions(handplan_tests_import PRIVATE HANDPLAN_CLI="${_hp_cli}")
     add_dependencies(handplan_tests_import handplan)
   endif()

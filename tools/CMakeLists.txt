@@ -3,7 +3,8 @@
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 
-# handplan_io: robot, scenario and result files <-> core structs.
+# handplan_io: the file formats (robot, scenario, result, limits, PMD, planner
+# parameters; docs/FORMATS.md) <-> core structs.
 file(GLOB _io_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/io/*.cpp)
 add_library(handplan_io STATIC ${_io_srcs})
 target_include_directories(handplan_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/io)
@@ -12,6 +13,35 @@ target_compile_definitions(handplan_io PRIVATE
   HANDPLAN_SOURCE_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config"
   HANDPLAN_INSTALL_DATA_DIR="${CMAKE_INSTALL_FULL_DATADIR}/handplan")
 handplan_strict_warnings(handplan_io)
+
+# handplan_fitting: collision hulls fitted to meshes, the PMD model fitted to
+# glove data (tools/fitting/; the programs that run them are in tools/fit/).
+add_library(handplan_fitting STATIC ${CMAKE_CURRENT_SOURCE_DIR}/fitting/mesh_fit.cpp
+                                    ${CMAKE_CURRENT_SOURCE_DIR}/fitting/pmd_fit.cpp)
+target_include_directories(handplan_fitting PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/fitting)
+target_link_libraries(handplan_fitting PUBLIC handplan_io)
+handplan_strict_warnings(handplan_fitting)
+
+# handplan_planning: the planners run on a loaded scenario, and the validator
+# that checks a path against the scene (tools/planning/).
+add_library(handplan_planning STATIC ${CMAKE_CURRENT_SOURCE_DIR}/planning/run_planner.cpp
+                                     ${CMAKE_CURRENT_SOURCE_DIR}/planning/validate_path.cpp)
+target_include_directories(handplan_planning PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/planning)
+target_link_libraries(handplan_planning PUBLIC handplan_io)
+handplan_strict_warnings(handplan_planning)
+
+# handplan_metrics: measures of a path's quality beyond its length, the hand
+# postures' naturalness against the PMD model (tools/metrics/).
+add_library(handplan_metrics STATIC ${CMAKE_CURRENT_SOURCE_DIR}/metrics/naturalness.cpp)
+target_include_directories(handplan_metrics PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/metrics)
+target_link_libraries(handplan_metrics PUBLIC handplan::geometry)
+handplan_strict_warnings(handplan_metrics)
+
+# handplan_plot: SVG drawing and the benchmark's plots (tools/plot/).
+add_library(handplan_plot STATIC ${CMAKE_CURRENT_SOURCE_DIR}/plot/svg.cpp ${CMAKE_CURRENT_SOURCE_DIR}/plot/bench_plot.cpp)
+target_include_directories(handplan_plot PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/plot)
+target_link_libraries(handplan_plot PUBLIC handplan_io)
+handplan_strict_warnings(handplan_plot)
 
 # The viewer's data and page (tools/view/, docs/VIEWER.md).
 add_subdirectory(view)
@@ -27,7 +57,8 @@ add_subdirectory(import)
 # The handplan command.
 file(GLOB _cli_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 add_executable(handplan ${_cli_srcs})
-target_link_libraries(handplan PRIVATE handplan_io handplan_options handplan_view CLI11::CLI11)
+target_link_libraries(handplan PRIVATE handplan_io handplan_planning handplan_metrics handplan_plot handplan_options
+                                       handplan_view CLI11::CLI11)
 if(TARGET handplan_import)
   target_link_libraries(handplan PRIVATE handplan_import)
   target_compile_definitions(handplan PRIVATE HANDPLAN_HAVE_IMPORT=1)
@@ -54,7 +85,7 @@ if(HANDPLAN_BUILD_DEV_TOOLS)
   foreach(_src ${_dev_srcs})
     get_filename_component(_name ${_src} NAME_WE)
     add_executable(${_name} ${_src})
-    target_link_libraries(${_name} PRIVATE handplan_io CLI11::CLI11)
+    target_link_libraries(${_name} PRIVATE handplan_io handplan_fitting handplan_planning handplan_metrics CLI11::CLI11)
     handplan_strict_warnings(${_name})
   endforeach()
 endif()

@@ -1,4 +1,4 @@
-// Naturalness (tools/io/naturalness.hpp): the distance of hand postures from
+// Naturalness (tools/metrics/naturalness.hpp): the distance of hand postures from
 // the affine plane b + span(PMD 1, PMD 2) of sah_arm3's glove model, and the
 // naturalness keys of `handplan bench --json`; the PMD radius beside it.
 #include <doctest/doctest.h>

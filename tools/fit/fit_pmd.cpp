@@ -1,7 +1,7 @@
 // fit_pmd: PCA of hand postures (CSV: header of glove coordinate names, one
 // normalized posture per row) into a PMD frame: mean, columns by decreasing
 // variance, half-sides of the box that holds --inside of the samples.
-// Prints handplan-pmd-fit/1 JSON (see tools/io/pmd_fit.hpp, docs/PMD_MODEL.md).
+// Prints handplan-pmd-fit/1 JSON (see tools/fitting/pmd_fit.hpp, docs/PMD_MODEL.md).
 #include <CLI/CLI.hpp>
 
 #include <exception>

@@ -25,6 +25,6 @@ add_library(handplan_import STATIC
   mesh_io.cpp srdf.cpp urdf_import.cpp moveit_import.cpp yaml_strict.cpp import_commands.cpp)
 target_include_directories(handplan_import PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/../cli)
 target_include_directories(handplan_import SYSTEM PRIVATE ${urdfdom_INCLUDE_DIRS})
-target_link_libraries(handplan_import PUBLIC handplan_io CLI11::CLI11 PRIVATE ${urdfdom_LIBRARIES} tinyxml2::tinyxml2 yaml-cpp)
+target_link_libraries(handplan_import PUBLIC handplan_io handplan_fitting CLI11::CLI11 PRIVATE ${urdfdom_LIBRARIES} tinyxml2::tinyxml2 yaml-cpp)
 target_compile_definitions(handplan_import PRIVATE HANDPLAN_IMPORT_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
 handplan_strict_warnings(handplan_import)

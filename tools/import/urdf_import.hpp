@@ -1,7 +1,7 @@
 // handplan import-urdf: a URDF (+ SRDF) robot into a handplan-robot/1 file
 // (docs/FORMATS.md, "Robot file"; docs/URDF.md). Host only: urdfdom parses
 // the URDF, tinyxml2 the SRDF; the link meshes become containing convex hulls
-// (tools/io/mesh_fit). Every error is an ImportError naming the file and the
+// (tools/fitting/mesh_fit). Every error is an ImportError naming the file and the
 // element (exit 2), or a capacity of the core (exit 3).
 #pragma once
 

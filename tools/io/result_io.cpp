@@ -1,7 +1,7 @@
 #include "result_io.hpp"
 
 #include "contact_text.hpp"
-#include "run_planner.hpp"
+#include "planner_names.hpp"
 
 namespace handplan::io {
 

@@ -14,7 +14,7 @@
 namespace handplan::io {
 
 struct ResultMeta {
-  std::string planner = "pmd";   // a name of run_planner.hpp's planner_infos()
+  std::string planner = "pmd";   // a name of planner_names.hpp's planner_infos()
   std::string mode = "lazy";
   std::uint64_t seed = 1;
   double time_us = 0.0;

@@ -24,7 +24,7 @@ endif()
 message(STATUS "handplan-ompl-bench: OMPL ${OMPL_VERSION}")
 
 add_executable(handplan-ompl-bench main.cpp bench_report.cpp child_process.cpp ompl_query.cpp)
-target_link_libraries(handplan-ompl-bench PRIVATE handplan_io handplan_view CLI11::CLI11)
+target_link_libraries(handplan-ompl-bench PRIVATE handplan_io handplan_planning handplan_metrics handplan_plot handplan_view CLI11::CLI11)
 # Only OMPL's own folder: its config also lists /usr/include, which as a
 # system include directory would break the C++ library's #include_next.
 target_include_directories(handplan-ompl-bench SYSTEM PRIVATE ${OMPL_INCLUDE_DIR})

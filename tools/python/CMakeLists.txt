@@ -26,6 +26,6 @@ message(STATUS "handplan Python module: pybind11 ${pybind11_VERSION} for ${HANDP
 pybind11_add_module(handplan_python MODULE handplan_python.cpp)
 set_target_properties(handplan_python PROPERTIES OUTPUT_NAME handplan
                       LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python)
-target_link_libraries(handplan_python PRIVATE handplan_io handplan_view)
+target_link_libraries(handplan_python PRIVATE handplan_io handplan_planning handplan_view)
 handplan_strict_warnings(handplan_python)
 install(TARGETS handplan_python LIBRARY DESTINATION ${HANDPLAN_PYTHON_INSTALL_DIR})

@@ -1,7 +1,7 @@
 // The Python module `handplan` (docs/PYTHON.md): robots and scenarios from
 // files or built in Python, configuration checks, planning with any planner
-// the CLI knows (tools/io/run_planner's registry), paths as NumPy arrays,
-// validation and the viewer's page. Host code over tools/io and tools/view:
+// the CLI knows (tools/io/planner_names), paths as NumPy arrays,
+// validation and the viewer's page. Host code over tools/io, tools/planning and tools/view:
 // the core's statuses become Python exceptions here, at the binding's edge,
 // with the messages the CLI prints.
 #include <pybind11/numpy.h>

@@ -3,7 +3,7 @@
 # the plot are a library (the tests call the plot writer), the program a thin main.
 add_library(handplan_scaling STATIC scaling_study.cpp svg_plot.cpp)
 target_include_directories(handplan_scaling PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(handplan_scaling PUBLIC handplan_scenes)
+target_link_libraries(handplan_scaling PUBLIC handplan_scenes handplan_plot)
 handplan_strict_warnings(handplan_scaling)
 
 add_executable(handplan-scaling scaling_main.cpp)

@@ -3,7 +3,7 @@
 # tests) and their tools.
 add_library(handplan_scenes STATIC clutter.cpp detour.cpp scene_checks.cpp)
 target_include_directories(handplan_scenes PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(handplan_scenes PUBLIC handplan_io)
+target_link_libraries(handplan_scenes PUBLIC handplan_io handplan_planning)
 handplan_strict_warnings(handplan_scenes)
 
 if(HANDPLAN_BUILD_DEV_TOOLS)

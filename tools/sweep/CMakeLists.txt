@@ -2,7 +2,7 @@
 # queries of it) and handplan-sweep, which CI runs under ASan + UBSan.
 add_library(handplan_sweep STATIC sweep.cpp)
 target_include_directories(handplan_sweep PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(handplan_sweep PUBLIC handplan_io)
+target_link_libraries(handplan_sweep PUBLIC handplan_io handplan_planning)
 handplan_strict_warnings(handplan_sweep)
 
 add_executable(handplan-sweep sweep_main.cpp)

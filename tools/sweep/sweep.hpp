@@ -3,7 +3,7 @@
 // -- around each robot, random valid starts and goals (inside the ranges, on
 // the PMD map, free for the planners' padded check), every planner under a
 // check budget, and every returned path validated densely and independently
-// (tools/io/validate_path, the robot's default resolution). A path the
+// (tools/planning/validate_path, the robot's default resolution). A path the
 // validator rejects is a planner bug; so is any crash or sanitizer report.
 // Deterministic per seed. Host only.
 #pragma once

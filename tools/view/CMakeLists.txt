@@ -13,6 +13,6 @@ add_custom_command(OUTPUT ${_assets_hpp}
 add_library(handplan_view STATIC view_data.cpp view_page.cpp visual_meshes.cpp ${_assets_hpp})
 target_include_directories(handplan_view PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
                            PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
-target_link_libraries(handplan_view PUBLIC handplan_io)
+target_link_libraries(handplan_view PUBLIC handplan_io handplan_fitting handplan_planning)
 target_compile_definitions(handplan_view PRIVATE HANDPLAN_VIEWER_THREE_DIR="${HANDPLAN_THREE_DIR}")
 handplan_strict_warnings(handplan_view)

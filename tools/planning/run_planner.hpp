@@ -6,28 +6,10 @@
 #include <vector>
 
 #include "handplan/planner/plan_result.hpp"
+#include "planner_names.hpp"
 #include "scenario_io.hpp"
 
 namespace handplan::io {
-
-// The planners the tools run, in one place: every --planner / --planners
-// option, the result JSON and the benchmarks take their names from here.
-struct PlannerInfo {
-  const char* name;
-  const char* summary;      // for --help texts
-  bool reports_dimension;   // its result's `dimension` is a PMD dimension j
-};
-const std::vector<PlannerInfo>& planner_infos();
-std::vector<std::string> planner_name_list();
-bool known_planner(const std::string& name);
-// The names, comma-separated ("pmd, pmd-connect, prm, rrtc").
-std::string planner_names();
-// The same names as a list.
-std::vector<std::string> planner_list();
-// Does this planner's result carry a PMD dimension j?
-bool reports_dimension(const std::string& planner);
-// The default of `handplan plan`, `handplan bench`, the controller (docs/PLANNER.md).
-const char* default_planner();
 
 struct PlanRun {
   PlanResult result;
