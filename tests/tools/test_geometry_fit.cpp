@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <random>
 #include <set>
 #include <sstream>
@@ -228,6 +229,42 @@ TEST_CASE("distance_outside is the Euclidean distance to a box (faces, edges, co
       const Vec3 q(unit(rng) * 2.0 * h.x(), unit(rng) * 2.0 * h.y(), unit(rng) * 2.0 * h.z());
       CHECK(mf::distance_outside(hull, pose.apply(q)) == doctest::Approx(box_distance(q, h)).epsilon(1e-9));
     }
+  }
+}
+
+TEST_CASE("solid_hull: a flat set is a value with its reason, a solid one is convex_hull's hull") {
+  std::mt19937_64 rng(test::sweep_seed(16));
+  const int n = test::sweep_count(20);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  for (int c = 0; c < n; ++c) {
+    const Pose pose{random_rotation(rng), Vec3(unit(rng), unit(rng), unit(rng)) * 0.1};
+    std::vector<Vec3> plane, line, point;
+    for (int i = 0; i < 50; ++i) {
+      plane.push_back(pose.apply(Vec3(unit(rng), unit(rng), 0.0) * 0.05));
+      line.push_back(pose.apply(Vec3(unit(rng), 0.0, 0.0) * 0.05));
+      point.push_back(pose.t);
+    }
+    const std::vector<std::pair<std::vector<Vec3>, std::string>> flat{
+        {std::vector<Vec3>(plane.begin(), plane.begin() + 3), "fewer than 4"},
+        {plane, "coplanar"},
+        {line, "collinear"},
+        {point, "coincide"}};
+    for (const auto& [pts, reason] : flat) {
+      std::string why;
+      CHECK_FALSE(mf::solid_hull(pts, &why).has_value());
+      CHECK_MESSAGE(why.find(reason) != std::string::npos, why);
+      CHECK_THROWS_AS(mf::convex_hull(pts), std::runtime_error);
+    }
+    std::vector<Vec3> solid = plane;
+    solid.push_back(pose.apply(Vec3(unit(rng), unit(rng), 0.02 + 0.02 * std::abs(unit(rng)))));
+    std::string why;
+    const std::optional<mf::Polytope> h = mf::solid_hull(solid, &why);
+    REQUIRE(h.has_value());
+    CHECK(why.empty());
+    const mf::Polytope expect = mf::convex_hull(solid);
+    CHECK(h->vertices == expect.vertices);
+    CHECK(h->faces == expect.faces);
+    CHECK(mf::is_closed(*h));
   }
 }
 
