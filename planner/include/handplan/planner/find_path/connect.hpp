@@ -16,26 +16,23 @@
 
 #include "handplan/config/capacities.hpp"
 #include "handplan/planner/find_path/context.hpp"
-#include "handplan/planner/find_path/step_budget.hpp"
+#include "handplan/planner/find_path/cursor.hpp"
 #include "handplan/planner/local_planner.hpp"
 #include "handplan/planner/nearest.hpp"
 #include "handplan/planner/query.hpp"
 
 namespace handplan::find_path {
 
-class LayerConnection {
+class LayerConnection : public UnitCursor<LayerConnection> {
  public:
   // Connects the nodes from `first_new` on (those this dimension added).
   void begin(NodeId first_new) noexcept { next_ = first_new; }
 
-  // InProgress: more nodes to connect; Ok: every new node is connected;
-  // an error of the nearest-neighbour search or a full edge buffer.
-  template <class Map>
-  Status advance(StepBudget& budget, Context<Map>& ctx) noexcept {
-    return run_units(budget, [&]() noexcept { return unit(ctx); });
-  }
-
  private:
+  friend UnitCursor<LayerConnection>;
+
+  // One node's edges. InProgress: more nodes to connect; Ok: every new node
+  // is connected; an error of the nearest-neighbour search or a full edge buffer.
   template <class Map>
   Status unit(Context<Map>& ctx) noexcept {
     Map& map = ctx.map;

@@ -9,7 +9,7 @@
 #include <cstdint>
 
 #include "handplan/planner/find_path/context.hpp"
-#include "handplan/planner/find_path/step_budget.hpp"
+#include "handplan/planner/find_path/cursor.hpp"
 #include "handplan/planner/plan_result.hpp"
 
 namespace handplan::find_path {
@@ -21,7 +21,7 @@ struct HandSample {
   HandSelfVerdict hand_self = HandSelfVerdict::Unknown;
 };
 
-class HandSet {
+class HandSet : public UnitCursor<HandSet> {
  public:
   // An empty S for dimension j; nothing is drawn yet.
   void begin() noexcept {
@@ -31,17 +31,14 @@ class HandSet {
     tries_ = 0;
   }
 
-  // InProgress: more tries to make; Ok: S is complete (both halves);
-  // CapacityExhausted: N exceeds kMaxHandSet.
-  template <class Map>
-  Status advance(StepBudget& budget, Context<Map>& ctx) noexcept {
-    return run_units(budget, [&]() noexcept { return unit(ctx); });
-  }
-
   int size() const noexcept { return size_; }
   HandSample& operator[](int s) noexcept { return set_[static_cast<std::size_t>(s)]; }
 
  private:
+  friend UnitCursor<HandSet>;
+
+  // One try. InProgress: more tries to make; Ok: S is complete (both
+  // halves); CapacityExhausted: N exceeds kMaxHandSet.
   template <class Map>
   Status unit(Context<Map>& ctx) noexcept {
     const int half = ctx.params.n_per_dim * ctx.j / 2;

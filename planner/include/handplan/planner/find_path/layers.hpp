@@ -12,12 +12,12 @@
 #include <cstddef>
 
 #include "handplan/planner/find_path/context.hpp"
+#include "handplan/planner/find_path/cursor.hpp"
 #include "handplan/planner/find_path/hand_set.hpp"
-#include "handplan/planner/find_path/step_budget.hpp"
 
 namespace handplan::find_path {
 
-class LayerSampling {
+class LayerSampling : public UnitCursor<LayerSampling> {
  public:
   void begin() noexcept {
     k_ = 0;
@@ -26,14 +26,8 @@ class LayerSampling {
     failed_run_ = 0;
   }
 
-  // InProgress: more to sample; Ok: every layer is sampled;
-  // CapacityExhausted: the roadmap is full.
-  template <class Map>
-  Status advance(StepBudget& budget, Context<Map>& ctx, HandSet& set) noexcept {
-    return run_units(budget, [&]() noexcept { return unit(ctx, set); });
-  }
-
  private:
+  friend UnitCursor<LayerSampling>;
   static constexpr int kHandOfS = -1;  // trial_: the hand of S itself, not yet a trial
 
   // Does the trial budget stop trials at this j?
@@ -51,6 +45,8 @@ class LayerSampling {
     failed_run_ = 0;
   }
 
+  // One check with the hand set `set`. InProgress: more to sample; Ok: every
+  // layer is sampled; CapacityExhausted: the roadmap is full.
   template <class Map>
   Status unit(Context<Map>& ctx, HandSet& set) noexcept {
     if (k_ >= ctx.k_max) return Status::Ok;

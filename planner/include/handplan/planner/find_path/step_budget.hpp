@@ -55,17 +55,4 @@ class StepBudget {
   Status stop_ = Status::Ok;
 };
 
-// Runs `unit` while the budget allows: each returns InProgress to go on, Ok
-// when its step is done, or an error. InProgress: paused (budget.stop() says
-// whether for good).
-template <class Unit>
-Status run_units(StepBudget& budget, Unit&& unit) noexcept {
-  while (budget.allows()) {
-    const Status st = unit();
-    budget.charge();
-    if (st != Status::InProgress) return st;
-  }
-  return Status::InProgress;
-}
-
 }  // namespace handplan::find_path

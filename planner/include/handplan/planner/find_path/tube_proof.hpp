@@ -15,7 +15,7 @@
 #include "handplan/config/capacities.hpp"
 #include "handplan/geometry/arm_box_proof.hpp"
 #include "handplan/planner/find_path/context.hpp"
-#include "handplan/planner/find_path/step_budget.hpp"
+#include "handplan/planner/find_path/cursor.hpp"
 
 namespace handplan {
 
@@ -42,18 +42,15 @@ inline ArmBoxProof prove_tube_layer(const RobotModel& robot, const Scene& scene,
 namespace find_path {
 
 // The proof over the inner layers 1 .. k_max-2, one layer per unit.
-class TubeProof {
+class TubeProof : public UnitCursor<TubeProof> {
  public:
   void begin() noexcept { k_ = 1; }
 
-  // InProgress: more layers to prove; Ok: none is blocked; ArmTubeBlocked:
-  // layer result.blocked_layer is, by result.blocked_contact.
-  template <class Map>
-  Status advance(StepBudget& budget, Context<Map>& ctx) noexcept {
-    return run_units(budget, [&]() noexcept { return unit(ctx); });
-  }
-
  private:
+  friend UnitCursor<TubeProof>;
+
+  // One layer. InProgress: more layers to prove; Ok: none is blocked;
+  // ArmTubeBlocked: layer result.blocked_layer is, by result.blocked_contact.
   template <class Map>
   Status unit(Context<Map>& ctx) noexcept {
     if (k_ >= ctx.k_max - 1) return Status::Ok;
