@@ -18,6 +18,18 @@ Status prepare_query(ConfigChecker& checker, const PlanRequest& request, DofVect
   return Status::Ok;
 }
 
+Status prepare_query_hand_motion(const PlanningSpace& space, const DofVector& x_start, const DofVector& x_goal,
+                                 const PlannerParams& params, HandMotion& out, PlanResult& result) noexcept {
+  const int a = space.arm_dims();
+  const int h = space.hand_dims();
+  HandMotionOptions options;
+  options.ordering = params.ordering;
+  const Status st = prepare_hand_motion(space.robot().pmd, x_start.segment(a, h), x_goal.segment(a, h), options, out);
+  if (st != Status::Ok) return st;
+  result.box_grown = out.box_grown;
+  return Status::Ok;
+}
+
 namespace {
 struct JointMetric {
   const PlanningSpace* space;

@@ -51,6 +51,7 @@
 #include "handplan/config/capacities.hpp"
 #include "handplan/planner/full_space.hpp"
 #include "handplan/planner/hand_motion.hpp"
+#include "handplan/planner/incremental_planner.hpp"
 #include "handplan/planner/local_planner.hpp"
 #include "handplan/planner/params.hpp"
 #include "handplan/planner/plan_result.hpp"
@@ -75,7 +76,7 @@ inline constexpr int kFailureCauses = 3;
 inline constexpr double kConnectGapShrink = 0.05;
 
 template <int MaxNodes = kConnectNodes>
-class PmdConnectPlanner {
+class PmdConnectPlanner : public IncrementalPlanner<PmdConnectPlanner<MaxNodes>> {
   static_assert(MaxNodes >= 2, "two trees need room for their roots");
 
  public:
@@ -91,11 +92,8 @@ class PmdConnectPlanner {
   ConfigChecker& checker() noexcept { return checker_; }
   const HandMotion& hand_motion() const noexcept { return hand_motion_; }
 
-  Status plan(const PlanRequest& request, PlanResult& result) noexcept {
-    Status st = begin(request, result);
-    while (st == Status::InProgress) st = step(result, 0);
-    return st;
-  }
+  // Incremental as FIND PATH (incremental_planner.hpp; plan() is the whole
+  // query at once).
   Status begin(const PlanRequest& request, PlanResult& result) noexcept;
   Status step(PlanResult& result, std::int64_t check_budget) noexcept;
   bool in_progress() const noexcept { return phase_ != Phase::Idle && phase_ != Phase::Done; }
@@ -340,14 +338,9 @@ Status PmdConnectPlanner<MaxNodes>::begin(const PlanRequest& request, PlanResult
   stage_iterations_.fill(0);
   Status st = begin_full_space_run(checker_, rejections_, rng_, request, result, x_start_, x_goal_);
   if (st != Status::Ok) return result.status = st;
-  const PlanningSpace& space = checker_.space();
-  const int a = space.arm_dims();
-  const int h = space.hand_dims();
-  HandMotionOptions hm_options;
-  hm_options.ordering = p.ordering;
-  st = prepare_hand_motion(space.robot().pmd, x_start_.segment(a, h), x_goal_.segment(a, h), hm_options, hand_motion_);
+  st = prepare_query_hand_motion(checker_.space(), x_start_, x_goal_, p, hand_motion_, result);
   if (st != Status::Ok) return result.status = st;
-  result.box_grown = hand_motion_.box_grown;
+  const int h = checker_.space().hand_dims();
   top_ = p.max_dimension > 0 && p.max_dimension < h ? p.max_dimension : h;
   j_ = 1;
   result.dims_tried = 1;

@@ -25,6 +25,7 @@
 #include "handplan/planner/find_path/step_budget.hpp"
 #include "handplan/planner/find_path/tube_proof.hpp"
 #include "handplan/planner/hand_motion.hpp"
+#include "handplan/planner/incremental_planner.hpp"
 #include "handplan/planner/local_planner.hpp"
 #include "handplan/planner/params.hpp"
 #include "handplan/planner/plan_result.hpp"
@@ -37,7 +38,7 @@
 namespace handplan {
 
 template <int MaxNodes = kRoadmapNodes, int MaxEdges = kRoadmapEdges>
-class PmdPlanner {
+class PmdPlanner : public IncrementalPlanner<PmdPlanner<MaxNodes, MaxEdges>> {
  public:
   using Map = Roadmap<MaxNodes, MaxEdges>;
 
@@ -50,17 +51,10 @@ class PmdPlanner {
   const Map& roadmap() const noexcept { return map_; }
   const HandMotion& hand_motion() const noexcept { return hand_motion_; }
 
-  // The whole query at once: begin() then step() until it is done.
-  Status plan(const PlanRequest& request, PlanResult& result) noexcept {
-    Status st = begin(request, result);
-    while (st == Status::InProgress) st = step(result, 0);
-    return st;
-  }
-
-  // Incremental planning (a controller spreads a query over its cycles):
-  // begin() checks the query and sets up; each step() works until about
-  // `check_budget` collision checks more have been spent (0: no limit) and
-  // returns InProgress, or the final status (Ok = solved). A unit of work
+  // Incremental planning (incremental_planner.hpp; plan() is the whole query
+  // at once): begin() checks the query and sets up; each step() works until
+  // about `check_budget` collision checks more have been spent (0: no limit)
+  // and returns InProgress, or the final status (Ok = solved). A unit of work
   // that makes no check (a node's connections in lazy mode, a search) counts
   // as one check, and a search only opens a step. One unit of work — a
   // sample, a node's connections, a search, a batch of the batched checker —
@@ -139,16 +133,11 @@ Status PmdPlanner<MaxNodes, MaxEdges>::begin(const PlanRequest& request, PlanRes
   Status st = prepare_query(checker_, req_, x_start, x_goal, &bad, &contact);
   if (st != Status::Ok) return result.status = st;
 
-  const PlanningSpace& space = checker_.space();
-  const int a = space.arm_dims();
-  const int h = space.hand_dims();
-  HandMotionOptions hm_options;
-  hm_options.ordering = p.ordering;
-  st = prepare_hand_motion(space.robot().pmd, x_start.segment(a, h), x_goal.segment(a, h), hm_options, hand_motion_);
+  st = prepare_query_hand_motion(checker_.space(), x_start, x_goal, p, hand_motion_, result);
   if (st != Status::Ok) return result.status = st;
-  result.box_grown = hand_motion_.box_grown;
 
   // FIND PATH step 1: arm configurations on the line, spacing strictly below Δ, both ends included.
+  const int a = checker_.space().arm_dims();
   const DofVector arm_start = x_start.head(a);
   const DofVector arm_goal = x_goal.head(a);
   const double k_real = std::floor((arm_goal - arm_start).norm() / p.delta) + 2.0;

@@ -5,6 +5,7 @@
 #include <atomic>
 #include <limits>
 
+#include "handplan/planner/hand_motion.hpp"
 #include "handplan/planner/local_planner.hpp"
 #include "handplan/planner/params.hpp"
 #include "handplan/planner/plan_result.hpp"
@@ -27,6 +28,13 @@ struct PlanRequest {
 // the offending DOF for the first four.
 Status prepare_query(ConfigChecker& checker, const PlanRequest& request, DofVector& x_start, DofVector& x_goal,
                      int* bad_dof, Contact* contact) noexcept;
+
+// HAND MOTION steps 1-3 for the planners of the PMD subspaces: the subspaces
+// through the hands of x_start and x_goal (planning coordinates, as
+// prepare_query gives them) in params.ordering; result.box_grown says whether
+// W^H grew to hold them. The errors of prepare_hand_motion.
+Status prepare_query_hand_motion(const PlanningSpace& space, const DofVector& x_start, const DofVector& x_goal,
+                                 const PlannerParams& params, HandMotion& out, PlanResult& result) noexcept;
 
 // An edge_resolution every planner accepts for this robot: positive, finite
 // and no coarser than the robot's max_edge_resolution (when it has one).
