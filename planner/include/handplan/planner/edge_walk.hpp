@@ -24,8 +24,8 @@ template <std::size_t N, class Validity, class Distance = EuclideanDistance>
 class EdgeWalk {
  public:
   explicit EdgeWalk(Validity valid = Validity{}, Distance distance = Distance{}) noexcept
-      : valid_(valid), distance_(distance) {}
-  void set_validity(Validity valid) noexcept { valid_ = valid; }
+      : local_(valid, kDefaultLocalResolution, distance) {}
+  void set_validity(Validity valid) noexcept { local_.validity() = valid; }
 
   // Sets up the walk along `path`: edge_into(node) is the roadmap edge by
   // which the path reaches `node` (GraphSearch::edge_into). Nothing is
@@ -35,7 +35,7 @@ class EdgeWalk {
     path_ = &path;
     count_ = path.size() > 1 ? path.size() - 1 : 0;
     for (std::size_t i = 0; i < count_; ++i) edges_[i] = edge_into(path[i + 1]);
-    resolution_ = resolution;
+    local_ = Local(local_.validity(), resolution, local_.distance());
     at_ = 0;
     in_edge_ = false;
     blocked_ = kNoEdge;
@@ -56,13 +56,12 @@ class EdgeWalk {
     for (; at_ < count_; ++at_) {
       const EdgeId e = edges_[at_];
       if (map.edge_state(e) == EdgeState::Valid) continue;
-      LocalPlanner<Validity, Distance> local(valid_, resolution_, distance_);
       if (!in_edge_) {
         if (!before_edge()) return SegmentState::Pending;
-        local.begin_segment(progress_, map.config((*path_)[at_]), map.config((*path_)[at_ + 1]), false);
+        local_.begin_segment(progress_, map.config((*path_)[at_]), map.config((*path_)[at_ + 1]), false);
         in_edge_ = true;
       }
-      const SegmentState st = local.advance_segment(progress_, max_checks);
+      const SegmentState st = local_.advance_segment(progress_, max_checks);
       if (st == SegmentState::Pending) return SegmentState::Pending;  // out of allowance: resume here
       in_edge_ = false;
       map.set_edge_state(e, st == SegmentState::Free ? EdgeState::Valid : EdgeState::Invalid);
@@ -80,9 +79,9 @@ class EdgeWalk {
   EdgeId blocked_edge() const noexcept { return blocked_; }
 
  private:
-  Validity valid_;
-  Distance distance_;
-  double resolution_ = kDefaultLocalResolution;
+  using Local = LocalPlanner<Validity, Distance>;
+
+  Local local_;  // the straight-line check of one edge at a time
   const NodePath<N>* path_ = nullptr;
   std::array<EdgeId, N> edges_{};  // edges_[i] joins path node i to node i + 1
   std::size_t count_ = 0;
