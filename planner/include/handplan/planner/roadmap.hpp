@@ -119,13 +119,9 @@ class Roadmap {
     }
     if (edge_count_ >= MaxEdges) return Status::CapacityExhausted;
     const EdgeId e = edge_count_++;
-    RoadmapEdge& edge = edges_[static_cast<std::size_t>(e)];
-    edge.length = length;
-    edge.u = u;
-    edge.v = v;
-    edge.state = state;
-    edge.next_at_u = head_[static_cast<std::size_t>(u)];
-    edge.next_at_v = head_[static_cast<std::size_t>(v)];
+    // At the front of both endpoints' adjacency lists.
+    edges_[static_cast<std::size_t>(e)] =
+        RoadmapEdge{length, u, v, head_[static_cast<std::size_t>(u)], head_[static_cast<std::size_t>(v)], state};
     head_[static_cast<std::size_t>(u)] = e;
     head_[static_cast<std::size_t>(v)] = e;
     if (state != EdgeState::Invalid) unite(u, v);
