@@ -283,32 +283,29 @@ Status TrajectoryCursor::start(const TrajectoryView& traj, double period) noexce
   return Status::Ok;
 }
 
-PathState TrajectoryCursor::stop_state(double tau) const noexcept {
-  const double j = stop_jerk_;
-  const double u0 = stop_from_.u;
-  const double v0 = stop_from_.du;
-  const double a0 = stop_from_.ddu;
-  const double a1 = stop_a1_;
+PathState TrajectoryCursor::Braking::at(double tau) const noexcept {
+  const double j = jerk;
+  const double u0 = from.u;
+  const double v0 = from.du;
+  const double a0 = from.ddu;
   PathState s;
-  if (tau <= stop_t1_) {
+  if (tau <= t1) {
     s.ddu = a0 - j * tau;
     s.du = v0 + a0 * tau - 0.5 * j * tau * tau;
     s.u = u0 + v0 * tau + 0.5 * a0 * tau * tau - j * tau * tau * tau / 6.0;
   } else {
-    const double t1 = stop_t1_;
     const double v1 = v0 + a0 * t1 - 0.5 * j * t1 * t1;
     const double u1 = u0 + v0 * t1 + 0.5 * a0 * t1 * t1 - j * t1 * t1 * t1 / 6.0;
-    if (tau <= t1 + stop_t2_) {
+    if (tau <= t1 + t2) {
       const double r = tau - t1;
       s.ddu = a1;
       s.du = v1 + a1 * r;
       s.u = u1 + v1 * r + 0.5 * a1 * r * r;
     } else {
-      const double t2 = stop_t2_;
       const double v2 = v1 + a1 * t2;
       const double u2 = u1 + v1 * t2 + 0.5 * a1 * t2 * t2;
-      const bool done = tau >= t1 + t2 + stop_t3_;
-      const double r = done ? stop_t3_ : tau - t1 - t2;
+      const bool done = tau >= t1 + t2 + t3;
+      const double r = done ? t3 : tau - t1 - t2;
       s.ddu = done ? 0.0 : a1 + j * r;
       s.du = done ? 0.0 : v2 + a1 * r + 0.5 * j * r * r;
       s.u = u2 + v2 * r + 0.5 * a1 * r * r + j * r * r * r / 6.0;
@@ -323,27 +320,25 @@ Status TrajectoryCursor::request_stop() noexcept {
   if (!started()) return Status::InvalidArgument;
   if (stopping_ || finished_) return Status::Ok;
   stopping_ = true;
-  stop_begin_ = have_last_ ? last_time_ : 0.0;
-  stop_segment_ = have_last_ ? last_segment_ : 0;
-  stop_from_ = have_last_ ? last_state_ : PathState{};
-  stop_t1_ = stop_t2_ = stop_t3_ = 0.0;
-  stop_jerk_ = 0.0;
-  stop_a1_ = 0.0;
-  if (traj_.waypoint_count < 2 || !(stop_from_.du > 0.0)) {
+  stop_ = Braking{};
+  stop_.begin = have_last_ ? last_time_ : 0.0;
+  stop_.segment = have_last_ ? last_segment_ : 0;
+  stop_.from = have_last_ ? last_state_ : PathState{};
+  if (traj_.waypoint_count < 2 || !(stop_.from.du > 0.0)) {
     // At rest (or about to be): hold here.
-    stop_from_.du = 0.0;
-    stop_from_.ddu = 0.0;
+    stop_.from.du = 0.0;
+    stop_.from.ddu = 0.0;
     return Status::Ok;
   }
-  const SegmentProfile& p = traj_.segments[stop_segment_];
+  const SegmentProfile& p = traj_.segments[stop_.segment];
   const double a_max = p.a_limit;
-  const double v0 = stop_from_.du;
-  const double a0 = std::clamp(stop_from_.ddu, -a_max, a_max);
-  stop_from_.ddu = a0;
+  const double v0 = stop_.from.du;
+  const double a0 = std::clamp(stop_.from.ddu, -a_max, a_max);
+  stop_.from.ddu = a0;
   if (std::isinf(p.j_limit)) {
     // Trapezoid: full deceleration at once.
-    stop_a1_ = -a_max;
-    stop_t2_ = v0 / a_max;
+    stop_.a1 = -a_max;
+    stop_.t2 = v0 / a_max;
     return Status::Ok;
   }
   const double j = p.j_limit;
@@ -355,11 +350,11 @@ Status TrajectoryCursor::request_stop() noexcept {
     t2 = 0.0;
     a1 = -std::sqrt(j * v0 + 0.5 * a0 * a0);
   }
-  stop_jerk_ = j;
-  stop_a1_ = a1;
-  stop_t1_ = std::max(0.0, (a0 - a1) / j);
-  stop_t2_ = t2;
-  stop_t3_ = -a1 / j;
+  stop_.jerk = j;
+  stop_.a1 = a1;
+  stop_.t1 = std::max(0.0, (a0 - a1) / j);
+  stop_.t2 = t2;
+  stop_.t3 = -a1 / j;
   return Status::Ok;
 }
 
@@ -370,10 +365,10 @@ Status TrajectoryCursor::next(TrajectorySample* out) noexcept {
   int segment = 0;
   PathState s;
   if (stopping_) {
-    const double tau = t - stop_begin_;
-    segment = stop_segment_;
-    s = stop_state(tau);
-    done = tau >= stop_t1_ + stop_t2_ + stop_t3_;
+    const double tau = t - stop_.begin;
+    segment = stop_.segment;
+    s = stop_.at(tau);
+    done = tau >= stop_.duration();
   } else {
     const double tc = std::min(t, traj_.duration);
     locate(traj_, tc, segment_hint_, &segment, &s);

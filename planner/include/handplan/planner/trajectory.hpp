@@ -182,11 +182,24 @@ class TrajectoryCursor {
   std::int64_t cycle() const noexcept { return cycle_; }
   double time() const noexcept { return static_cast<double>(cycle_) * period_; }
   // Duration of the braking profile in use (0 when not stopping).
-  double stop_duration() const noexcept { return stopping_ ? stop_t1_ + stop_t2_ + stop_t3_ : 0.0; }
+  double stop_duration() const noexcept { return stopping_ ? stop_.duration() : 0.0; }
   const TrajectoryView& trajectory() const noexcept { return traj_; }
 
  private:
-  PathState stop_state(double tau) const noexcept;
+  // A braking profile, from the state `from` at time `begin` on segment
+  // `segment`: jerk -jerk for t1, constant acceleration a1 for t2, jerk +jerk
+  // for t3 (0 for each while at rest).
+  struct Braking {
+    double begin = 0.0;
+    int segment = 0;
+    PathState from;
+    double jerk = 0.0, a1 = 0.0;
+    double t1 = 0.0, t2 = 0.0, t3 = 0.0;
+
+    double duration() const noexcept { return t1 + t2 + t3; }
+    // The state tau after `begin` (at rest at the end once tau >= duration()).
+    PathState at(double tau) const noexcept;
+  };
 
   TrajectoryView traj_;
   double period_ = 0.0;
@@ -197,16 +210,8 @@ class TrajectoryCursor {
   double last_time_ = 0.0;
   int last_segment_ = 0;
   PathState last_state_;
-  // The braking profile: jerk -J for t1, constant a1 for t2, jerk +J for t3.
   bool stopping_ = false;
-  double stop_begin_ = 0.0;
-  int stop_segment_ = 0;
-  PathState stop_from_;
-  double stop_jerk_ = 0.0;
-  double stop_a1_ = 0.0;
-  double stop_t1_ = 0.0;
-  double stop_t2_ = 0.0;
-  double stop_t3_ = 0.0;
+  Braking stop_;  // while stopping_
   int segment_hint_ = 0;
 };
 
