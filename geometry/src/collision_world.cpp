@@ -14,57 +14,36 @@ struct Fnv {
     const auto* c = static_cast<const unsigned char*>(p);
     for (std::size_t i = 0; i < n; ++i) h = (h ^ c[i]) * 1099511628211ULL;
   }
-  void num(double x) noexcept { bytes(&x, sizeof x); }
-  void num(int x) noexcept { bytes(&x, sizeof x); }
-  void vec(const Vec3& v) noexcept {
-    num(v.x());
-    num(v.y());
-    num(v.z());
+  void add(double x) noexcept { bytes(&x, sizeof x); }
+  void add(int x) noexcept { bytes(&x, sizeof x); }
+  void add(const Vec3& v) noexcept { all(v.x(), v.y(), v.z()); }
+  void add(const Pose& p) noexcept {
+    for (int i = 0; i < 9; ++i) add(p.R.data()[i]);
+    add(p.t);
   }
-  void pose(const Pose& p) noexcept {
-    for (int i = 0; i < 9; ++i) num(p.R.data()[i]);
-    vec(p.t);
+  template <typename... T>
+  void all(const T&... values) noexcept {
+    (add(values), ...);
   }
 };
 
 std::uint64_t proof_fingerprint(const RobotModel& r) noexcept {
   Fnv f;
-  f.num(r.frame_count);
-  f.num(r.dof_count);
-  f.num(r.arm_dofs);
-  f.num(r.shape_count);
-  f.num(r.allowed_count);
-  f.num(r.self_padding);
+  f.all(r.frame_count, r.dof_count, r.arm_dofs, r.shape_count, r.allowed_count, r.self_padding);
   for (int i = 0; i < r.frame_count; ++i) {
     const FrameModel& m = r.frames[static_cast<std::size_t>(i)];
-    f.num(m.parent);
-    f.num(static_cast<int>(m.kind));
-    f.pose(m.origin);
-    f.vec(m.axis);
-    f.num(static_cast<int>(m.joint));
-    f.pose(m.pre);
-    f.num(m.alpha);
-    f.num(m.a);
-    f.num(m.theta);
-    f.num(m.d);
-    f.num(m.dof);
-    f.num(m.sign);
-    f.num(m.ratio);
+    f.all(m.parent, static_cast<int>(m.kind), m.origin, m.axis, static_cast<int>(m.joint), m.pre);
+    f.all(m.alpha, m.a, m.theta, m.d, m.dof, m.sign, m.ratio);
   }
   for (int i = 0; i < r.dof_count; ++i) {
-    f.num(r.dofs[static_cast<std::size_t>(i)].lower);
-    f.num(r.dofs[static_cast<std::size_t>(i)].upper);
+    f.all(r.dofs[static_cast<std::size_t>(i)].lower, r.dofs[static_cast<std::size_t>(i)].upper);
   }
   for (int i = 0; i < r.shape_count; ++i) {
     const RobotShape& s = r.shapes[static_cast<std::size_t>(i)];
-    f.num(s.frame);
-    f.vec(s.bound_p0);
-    f.vec(s.bound_p1);
-    f.num(s.bound_radius);
+    f.all(s.frame, s.bound_p0, s.bound_p1, s.bound_radius);
   }
   for (int i = 0; i < r.allowed_count; ++i) {
-    f.num(r.allowed[static_cast<std::size_t>(i)].a);
-    f.num(r.allowed[static_cast<std::size_t>(i)].b);
+    f.all(r.allowed[static_cast<std::size_t>(i)].a, r.allowed[static_cast<std::size_t>(i)].b);
   }
   return f.h;
 }

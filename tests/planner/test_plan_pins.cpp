@@ -5,10 +5,13 @@
 // and seed; a change that alters plans on purpose regenerates the pins
 // (tools/dev/pin_plans.sh, CONTRIBUTING.md) and says why in its commit.
 //
-// The pins hold on x86-64 only: another ISA may round the last bits of a
-// plan differently (docs/CROSS.md), so the test skips there. On x86-64 the
-// batched checker's AVX and SSE2 paths give the scalar path's verdicts, so
-// the plans do not depend on the CPU. The sweep count N reduces the seeds
+// The pins hold for the portable x86-64 build only: another ISA may round the
+// last bits of a plan differently (docs/CROSS.md), and so does an AVX2 build
+// (HANDPLAN_HOST_ISA=avx2): the batched checker's verdicts do not depend on
+// the lane width (test_batch_check.cpp), but the rest of the planners'
+// arithmetic is compiled for AVX too (Eigen's packets are 4 doubles wide
+// there), and their plans differ in the waypoints' last bits. The test skips
+// in both cases. The portable build's plans do not depend on the CPU. The sweep count N reduces the seeds
 // to 1..N/10 (at least 1, at most 10; the default N = 100 takes all 10), so
 // the sanitizer runs (N = 10) plan one seed per scene and planner.
 #include <doctest/doctest.h>
@@ -34,7 +37,7 @@ using namespace handplan;
 
 namespace {
 namespace pins {
-#if defined(__x86_64__)
+#if defined(__x86_64__) && !defined(__AVX__)
 
 constexpr int kSeeds = 10;
 const char* const kPlanners[] = {"pmd", "pmd-connect", "prm", "rrtc"};
@@ -165,7 +168,9 @@ void check_pins(const std::string& planner) {
 #else
 
 void check_pins(const std::string& planner) {
-  MESSAGE("plan pins are x86-64's (another ISA may round the last bits differently): skipped for " << planner);
+  MESSAGE("plan pins are the portable x86-64 build's (another ISA or an AVX2 build may round the last bits "
+          "differently): skipped for "
+          << planner);
 }
 
 #endif

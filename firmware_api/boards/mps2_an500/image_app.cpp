@@ -158,15 +158,9 @@ ExecuteRun execute_embedded(int max_cycles, TickSource ticks) noexcept {
 const double* image_path() noexcept { return g_path; }
 
 void write_image_result(JsonWriter& w, const ImageRun& run, double time_us) noexcept {
-  PlanSummary s;
-  s.solved = run.info.solved != 0;
-  s.status = static_cast<Status>(run.info.status);
-  s.dimension = run.info.dimension;
-  s.nodes = run.info.nodes;
-  s.edges = run.info.edges;
-  s.collision_checks = run.info.collision_checks;
-  s.path_length = run.info.path_length;
-  s.k_max = run.info.k_max;
+  const handplan_plan_info& i = run.info;
+  const PlanSummary s{i.solved != 0, static_cast<Status>(i.status), i.dimension, i.nodes, i.edges,
+                      i.collision_checks, i.path_length, i.k_max};
   PathView path;
   path.q_rad = g_path;
   path.waypoints = s.solved ? run.waypoint_count : 0;

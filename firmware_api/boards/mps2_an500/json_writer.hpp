@@ -42,6 +42,12 @@ class JsonWriter {
   void value(bool v) noexcept { raw(v ? "true" : "false", true); }
   void value(const char* s) noexcept;      // escaped string
   void null() noexcept { raw("null", true); }
+  // An object's member: key(name), then value(v).
+  template <class T>
+  void member(const char* name, T v) noexcept {
+    key(name);
+    value(v);
+  }
 
   // A line break between top-level members / waypoints, for readable logs.
   void newline() noexcept { put("\n"); }

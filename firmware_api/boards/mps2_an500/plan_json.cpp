@@ -19,10 +19,8 @@ void write_contact(JsonWriter& w, const CollisionWorld& world, const Contact& c)
     return;
   }
   w.begin_object();
-  w.key("kind");
-  w.value(c.kind == ContactKind::Scene ? "scene" : "self");
-  w.key("a");
-  w.value(world.robot().shapes[static_cast<std::size_t>(c.a)].name.c_str());
+  w.member("kind", c.kind == ContactKind::Scene ? "scene" : "self");
+  w.member("a", world.robot().shapes[static_cast<std::size_t>(c.a)].name.c_str());
   w.key("b");
   w.value(c.kind == ContactKind::Scene ? world.scene().obstacles[static_cast<std::size_t>(c.b)].name.c_str()
                                        : world.robot().shapes[static_cast<std::size_t>(c.b)].name.c_str());
@@ -42,57 +40,32 @@ void write_waypoint(JsonWriter& w, const double* arm, int arm_n, const double* h
 }  // namespace
 
 PlanSummary summary_of(const PlanResult& r, const CollisionWorld& world) noexcept {
-  PlanSummary s;
-  s.solved = r.solved;
-  s.status = r.status;
-  s.dimension = r.dimension;
-  s.nodes = r.nodes;
-  s.edges = r.edges;
-  s.collision_checks = r.collision_checks;
-  s.path_length = r.path_length;
-  s.k_max = r.k_max;
-  s.full = &r;
-  s.world = &world;
-  return s;
+  return {r.solved, r.status, r.dimension, r.nodes, r.edges, r.collision_checks, r.path_length, r.k_max, &r, &world};
 }
 
 void write_plan_members(JsonWriter& w, const embedded::ScenarioInfo& s, const PlanSummary& p, const PathView& path,
                         const PlanJsonMeta& meta) noexcept {
-  w.key("scenario");
-  w.value(s.name);
-  w.key("planner");
-  w.value(meta.planner);
-  w.key("mode");
-  w.value(meta.mode);
-  w.key("seed");
-  w.value(meta.seed);
-  w.key("solved");
-  w.value(p.solved);
-  w.key("status");
-  w.value(status_name(p.status));
+  w.member("scenario", s.name);
+  w.member("planner", meta.planner);
+  w.member("mode", meta.mode);
+  w.member("seed", meta.seed);
+  w.member("solved", p.solved);
+  w.member("status", status_name(p.status));
   w.key("dimension");
   if (p.solved) {
     w.value(p.dimension);
   } else {
     w.null();
   }
-  w.key("nodes");
-  w.value(p.nodes);
-  w.key("edges");
-  w.value(p.edges);
-  w.key("collision_checks");
-  w.value(static_cast<long long>(p.collision_checks));
-  w.key("time_us");
-  w.value(meta.time_us);
-  w.key("path_length");
-  w.value(p.path_length);
-  w.key("k_max");
-  w.value(p.k_max);
+  w.member("nodes", p.nodes);
+  w.member("edges", p.edges);
+  w.member("collision_checks", static_cast<long long>(p.collision_checks));
+  w.member("time_us", meta.time_us);
+  w.member("path_length", p.path_length);
+  w.member("k_max", p.k_max);
   if (p.full != nullptr) {
-    w.key("box_grown");
-    w.value(p.full->box_grown);
-    w.key("smoothed");
-    w.value(p.full->smoothed);
+    w.member("box_grown", p.full->box_grown);
+    w.member("smoothed", p.full->smoothed);
   }
 
   // Waypoints in the file's angle unit; the first and last repeat the
@@ -127,35 +100,26 @@ void write_plan_members(JsonWriter& w, const embedded::ScenarioInfo& s, const Pl
   for (int j = 0; j < r.dims_tried; ++j) {
     const DimensionReport& d = r.per_dim[static_cast<std::size_t>(j)];
     w.begin_object();
-    w.key("j");
-    w.value(d.j);
-    w.key("samples");
-    w.value(static_cast<long long>(d.samples));
+    w.member("j", d.j);
+    w.member("samples", static_cast<long long>(d.samples));
     w.key("rejected");
     w.begin_object();
     for (int k = 1; k < kRejectionKinds; ++k) {
-      w.key(rejection_name(static_cast<Rejection>(k)));
-      w.value(static_cast<long long>(d.rejected[static_cast<std::size_t>(k)]));
+      const auto count = static_cast<long long>(d.rejected[static_cast<std::size_t>(k)]);
+      w.member(rejection_name(static_cast<Rejection>(k)), count);
     }
     w.end_object();
     w.key("top_scene_contact");
     write_contact(w, world, d.top_scene_pair);
-    w.key("top_scene_count");
-    w.value(d.top_scene_count);
+    w.member("top_scene_count", d.top_scene_count);
     w.key("top_self_contact");
     write_contact(w, world, d.top_self_pair);
-    w.key("top_self_count");
-    w.value(d.top_self_count);
-    w.key("hand_set");
-    w.value(d.set_size);
-    w.key("nodes_added");
-    w.value(d.nodes_added);
-    w.key("edges_added");
-    w.value(d.edges_added);
-    w.key("components");
-    w.value(d.components);
-    w.key("start_goal_connected");
-    w.value(d.start_goal_connected);
+    w.member("top_self_count", d.top_self_count);
+    w.member("hand_set", d.set_size);
+    w.member("nodes_added", d.nodes_added);
+    w.member("edges_added", d.edges_added);
+    w.member("components", d.components);
+    w.member("start_goal_connected", d.start_goal_connected);
     w.end_object();
   }
   w.end_array();
@@ -166,12 +130,10 @@ void write_plan_members(JsonWriter& w, const embedded::ScenarioInfo& s, const Pl
     w.end_array();
   }
   if (r.status == Status::ArmTubeBlocked) {
-    w.key("blocked_layer");
-    w.value(r.blocked_layer);
+    w.member("blocked_layer", r.blocked_layer);
     w.key("blocked_by");
     write_contact(w, world, r.blocked_contact);
-    w.key("arm_must_leave_line");
-    w.value(true);
+    w.member("arm_must_leave_line", true);
   }
   w.end_object();
 }
