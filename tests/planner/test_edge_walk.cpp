@@ -54,14 +54,15 @@ TEST_CASE("the edge walk checks lazy_astar's points in lazy_astar's order, howev
     REQUIRE(ref.status == Status::Ok);
 
     // The walk in a lazy search's loop; half the cases in allowances of one to three checks.
-    EdgeWalk<kPath, test::RecordingBall> walk(test::RecordingBall{&lc.ball, &seen});
+    const test::RecordingBall valid{&lc.ball, &seen};
+    EdgeWalk<kPath, test::RecordingBall> walk;
     const std::int64_t allowance = c % 2 == 0 ? 0 : 1 + static_cast<std::int64_t>(rng.below(3));
     bool found = false;
     for (int round = 0; round < 2000; ++round) {
       const SearchResult r = search->astar(*map, lc.start, lc.goal, path);
       REQUIRE(r.status == Status::Ok);
       if (!r.found) break;
-      walk.begin(*map, path, [&](NodeId n) { return search->edge_into(n); }, lc.resolution);
+      walk.begin(valid, *map, path, [&](NodeId n) { return search->edge_into(n); }, lc.resolution);
       SegmentState st = SegmentState::Pending;
       while ((st = walk.advance(*map, allowance)) == SegmentState::Pending) ++paused_total;
       if (st == SegmentState::Blocked) {
@@ -105,8 +106,8 @@ TEST_CASE("the edge walk asks before each edge and leaves an edge it may not che
   NodePath<kPath> path;
   REQUIRE(search->astar(*map, 0, 3, path).found);
   std::vector<test::PointKey> seen;
-  EdgeWalk<kPath, test::RecordingBall> walk(test::RecordingBall{&far, &seen});
-  walk.begin(*map, path, [&](NodeId n) { return search->edge_into(n); }, 0.05);
+  EdgeWalk<kPath, test::RecordingBall> walk;
+  walk.begin(test::RecordingBall{&far, &seen}, *map, path, [&](NodeId n) { return search->edge_into(n); }, 0.05);
   int asked = 0;
   bool allow = false;
   const auto before = [&]() {
@@ -127,6 +128,25 @@ TEST_CASE("the edge walk asks before each edge and leaves an edge it may not che
   CHECK(walk.advance(*map, 0, before) == SegmentState::Free);
   CHECK(asked == 4);
   CHECK_FALSE(seen.empty());
+
+  // The same walk, begun again with a ball on edge 1 - 2: it checks with that
+  // validity, not the first one.
+  for (int i = 1; i < 4; ++i) map->set_edge_state(search->edge_into(static_cast<NodeId>(i)), EdgeState::Unchecked);
+  test::Ball on_middle;
+  on_middle.centre = DofVector::Constant(3, 0.5);
+  on_middle.centre[0] = 0.3;
+  on_middle.radius = 0.05;
+  std::vector<test::PointKey> seen_again;
+  const std::size_t seen_before = seen.size();
+  walk.begin(test::RecordingBall{&on_middle, &seen_again}, *map, path,
+             [&](NodeId n) { return search->edge_into(n); }, 0.05);
+  SegmentState st = SegmentState::Pending;
+  while ((st = walk.advance(*map, 0)) == SegmentState::Pending) {
+  }
+  CHECK(st == SegmentState::Blocked);
+  CHECK(walk.blocked_edge() == search->edge_into(2));
+  CHECK(seen.size() == seen_before);
+  CHECK_FALSE(seen_again.empty());
 }
 
 TEST_CASE("the edge walk allocates nothing") {
@@ -139,14 +159,14 @@ TEST_CASE("the edge walk allocates nothing") {
   test::Ball ball;
   ball.centre = DofVector::Constant(3, 0.5);
   ball.radius = 0.2;
-  auto walk = std::make_unique<EdgeWalk<kPath, test::PlainBall>>(test::PlainBall{&ball});
+  auto walk = std::make_unique<EdgeWalk<kPath, test::PlainBall>>();
   auto path = std::make_unique<NodePath<kPath>>();
   int rounds = 0;
   test::CountAllocations counter;
   for (; rounds < 500; ++rounds) {
     const SearchResult r = search->astar(*map, 0, 39, *path);
     if (r.status != Status::Ok || !r.found) break;
-    walk->begin(*map, *path, [&](NodeId n) noexcept { return search->edge_into(n); }, 0.02);
+    walk->begin(test::PlainBall{&ball}, *map, *path, [&](NodeId n) noexcept { return search->edge_into(n); }, 0.02);
     SegmentState st = SegmentState::Pending;
     while ((st = walk->advance(*map, 2)) == SegmentState::Pending) {
     }

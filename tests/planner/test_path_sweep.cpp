@@ -35,7 +35,8 @@ TEST_CASE("the path sweep gives each edge the local planner's verdict and checks
     const test::LazyCase lc = test::random_lazy_case(rng, *map);
     std::vector<std::int8_t> verified(512, 0);
     std::vector<test::PointKey> seen;
-    PathSweep<kPath, test::RecordingBall> sweep(test::RecordingBall{&lc.ball, &seen});
+    const test::RecordingBall valid{&lc.ball, &seen};
+    PathSweep<kPath, test::RecordingBall> sweep;
     // The lazy search's loop: A*, sweep, until a path survives or none is left.
     NodePath<kPath> path;
     bool found = false;
@@ -43,7 +44,8 @@ TEST_CASE("the path sweep gives each edge the local planner's verdict and checks
       const SearchResult r = search->astar(*map, lc.start, lc.goal, path);
       REQUIRE(r.status == Status::Ok);
       if (!r.found) break;
-      sweep.begin(*map, path, [&](NodeId n) { return search->edge_into(n); }, lc.resolution, verified.data());
+      sweep.begin(valid, *map, path, [&](NodeId n) { return search->edge_into(n); }, lc.resolution,
+                  verified.data());
       // Half the cases in allowances of one to three checks: the verdict must not depend on it.
       const std::int64_t allowance = c % 2 == 0 ? 0 : 1 + static_cast<std::int64_t>(rng.below(3));
       SegmentState st = SegmentState::Pending;
@@ -115,8 +117,9 @@ TEST_CASE("the path sweep checks every edge's midpoint before any quarter point"
   nothing.centre = DofVector::Constant(2, 10.0);
   std::vector<test::PointKey> seen;
   std::vector<std::int8_t> verified(512, 0);
-  PathSweep<kPath, test::RecordingBall> sweep(test::RecordingBall{&nothing, &seen});
-  sweep.begin(*map, path, [&](NodeId n) { return search->edge_into(n); }, 0.07, verified.data());
+  PathSweep<kPath, test::RecordingBall> sweep;
+  sweep.begin(test::RecordingBall{&nothing, &seen}, *map, path, [&](NodeId n) { return search->edge_into(n); }, 0.07,
+              verified.data());
   REQUIRE(sweep.advance(*map, 0) == SegmentState::Free);
   // 3 unchecked edges x (1 midpoint + 2 quarter points); the midpoints first, in path order.
   REQUIRE(seen.size() == 9);
@@ -133,8 +136,9 @@ TEST_CASE("the path sweep checks every edge's midpoint before any quarter point"
     CHECK(v == (i == 2 ? 0 : 2));
   }
 
-  // A blocked quarter point on the last edge: the sweep stops there; the other
-  // edges had all their levels checked, so they are Valid.
+  // A blocked quarter point on the last edge, the same sweep begun again with
+  // that validity: it stops there; the other edges had all their levels
+  // checked, so they are Valid.
   for (int i = 0; i < 4; ++i) map->set_edge_state(map->find_edge(i, i + 1), EdgeState::Unchecked);
   std::fill(verified.begin(), verified.end(), std::int8_t{0});
   test::Ball at_last;
@@ -142,11 +146,11 @@ TEST_CASE("the path sweep checks every edge's midpoint before any quarter point"
   at_last.centre[0] = 0.9375;
   at_last.radius = 0.01;
   seen.clear();
-  PathSweep<kPath, test::RecordingBall> blocked(test::RecordingBall{&at_last, &seen});
   REQUIRE(search->astar(*map, 0, 4, path).found);
-  blocked.begin(*map, path, [&](NodeId n) { return search->edge_into(n); }, 0.07, verified.data());
-  REQUIRE(blocked.advance(*map, 0) == SegmentState::Blocked);
-  CHECK(blocked.blocked_edge() == map->find_edge(3, 4));
+  sweep.begin(test::RecordingBall{&at_last, &seen}, *map, path, [&](NodeId n) { return search->edge_into(n); }, 0.07,
+              verified.data());
+  REQUIRE(sweep.advance(*map, 0) == SegmentState::Blocked);
+  CHECK(sweep.blocked_edge() == map->find_edge(3, 4));
   CHECK(map->edge_state(map->find_edge(3, 4)) == EdgeState::Invalid);
   CHECK(seen.size() == 4 + 8);  // 4 midpoints, then the quarter points up to 0.9375
   for (int i = 0; i < 3; ++i) {
@@ -169,9 +173,10 @@ TEST_CASE("the path sweep refuses a segment the local planner refuses, without c
   nothing.centre = DofVector::Constant(2, 10.0);
   std::vector<test::PointKey> seen;
   std::vector<std::int8_t> verified(512, 0);
-  PathSweep<kPath, test::RecordingBall> sweep(test::RecordingBall{&nothing, &seen});
+  PathSweep<kPath, test::RecordingBall> sweep;
   // 1 / 2^20 > 1e-7: deeper than kMaxBisectionDepth.
-  sweep.begin(*map, path, [&](NodeId n) { return search->edge_into(n); }, 1e-7, verified.data());
+  sweep.begin(test::RecordingBall{&nothing, &seen}, *map, path, [&](NodeId n) { return search->edge_into(n); }, 1e-7,
+              verified.data());
   CHECK(sweep.advance(*map, 0) == SegmentState::Blocked);
   CHECK(seen.empty());
   CHECK(map->edge_state(0) == EdgeState::Invalid);
@@ -187,14 +192,15 @@ TEST_CASE("the path sweep allocates nothing") {
   const test::Ball ball = test::random_ball(rng);
   auto verified = std::make_unique<std::array<std::int8_t, 512>>();
   verified->fill(0);
-  auto sweep = std::make_unique<PathSweep<kPath, test::PlainBall>>(test::PlainBall{&ball});
+  auto sweep = std::make_unique<PathSweep<kPath, test::PlainBall>>();
   long allocations = 0;
   int rounds = 0;
   {
     test::CountAllocations counter;
     for (; rounds < 600; ++rounds) {
       if (!search->astar(*map, 0, 59, *path).found) break;
-      sweep->begin(*map, *path, [&](NodeId n) noexcept { return search->edge_into(n); }, 0.02, verified->data());
+      sweep->begin(test::PlainBall{&ball}, *map, *path, [&](NodeId n) noexcept { return search->edge_into(n); }, 0.02,
+                   verified->data());
       if (sweep->advance(*map, 0) == SegmentState::Free) break;
     }
     allocations = counter.count();

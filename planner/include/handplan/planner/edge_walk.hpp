@@ -7,7 +7,9 @@
 // the alternative to the coarse-to-fine PathSweep (path_sweep.hpp), with
 // the same begin()/advance() contract, except that advance() returns after
 // each edge it finds free and asks the caller before each edge, so that a
-// budget or a cancel flag can be polled between edges. Nothing allocates.
+// budget or a cancel flag can be polled between edges. begin() takes the
+// validity functor and keeps it for the advance() calls of that path, so a
+// walk is default-constructed and belongs to no checker. Nothing allocates.
 #pragma once
 
 #include <array>
@@ -23,19 +25,16 @@ namespace handplan {
 template <std::size_t N, class Validity, class Distance = EuclideanDistance>
 class EdgeWalk {
  public:
-  explicit EdgeWalk(Validity valid = Validity{}, Distance distance = Distance{}) noexcept
-      : local_(valid, kDefaultLocalResolution, distance) {}
-  void set_validity(Validity valid) noexcept { local_.validity() = valid; }
-
-  // Sets up the walk along `path`: edge_into(node) is the roadmap edge by
-  // which the path reaches `node` (GraphSearch::edge_into). Nothing is
-  // checked yet. `path` must outlive the walk.
+  // Sets up the walk along `path`, checked with `valid`: edge_into(node) is
+  // the roadmap edge by which the path reaches `node` (GraphSearch::edge_into).
+  // Nothing is checked yet. `path` must outlive the walk.
   template <class RoadmapT, class EdgeInto>
-  void begin(const RoadmapT&, const NodePath<N>& path, EdgeInto edge_into, double resolution) noexcept {
+  void begin(Validity valid, const RoadmapT&, const NodePath<N>& path, EdgeInto edge_into,
+             double resolution) noexcept {
     path_ = &path;
     count_ = path.size() > 1 ? path.size() - 1 : 0;
     for (std::size_t i = 0; i < count_; ++i) edges_[i] = edge_into(path[i + 1]);
-    local_ = Local(local_.validity(), resolution, local_.distance());
+    local_ = Local(valid, resolution);
     at_ = 0;
     in_edge_ = false;
     blocked_ = kNoEdge;
@@ -81,7 +80,7 @@ class EdgeWalk {
  private:
   using Local = LocalPlanner<Validity, Distance>;
 
-  Local local_;  // the straight-line check of one edge at a time
+  Local local_{Validity{}};  // the straight-line check of one edge at a time
   const NodePath<N>* path_ = nullptr;
   std::array<EdgeId, N> edges_{};  // edges_[i] joins path node i to node i + 1
   std::size_t count_ = 0;

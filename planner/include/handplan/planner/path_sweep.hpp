@@ -17,7 +17,9 @@
 // array indexed by EdgeId, 0 for a new edge): a later sweep of a path through
 // that edge resumes below it, and no point is checked twice.
 // Resumable: advance() does at most a given number of checks and says where
-// the sweep stands. Nothing allocates.
+// the sweep stands. begin() takes the validity functor and keeps it for the
+// advance() calls of that path, so a sweep is default-constructed and belongs
+// to no checker. Nothing allocates.
 #pragma once
 
 #include <array>
@@ -34,17 +36,14 @@ namespace handplan {
 template <std::size_t N, class Validity, class Distance = EuclideanDistance>
 class PathSweep {
  public:
-  explicit PathSweep(Validity valid = Validity{}, Distance distance = Distance{}) noexcept
-      : valid_(valid), distance_(distance) {}
-  void set_validity(Validity valid) noexcept { valid_ = valid; }
-
-  // Sets up the sweep of `path`: edge_into(node) is the roadmap edge by which
-  // the path reaches `node` (GraphSearch::edge_into); verified[e] the levels of
-  // edge e already checked free. Edges already Valid are skipped. Nothing is
-  // checked yet. `verified` must outlive the sweep.
+  // Sets up the sweep of `path`, checked with `valid`: edge_into(node) is the
+  // roadmap edge by which the path reaches `node` (GraphSearch::edge_into);
+  // verified[e] the levels of edge e already checked free. Edges already
+  // Valid are skipped. Nothing is checked yet. `verified` must outlive the sweep.
   template <class RoadmapT, class EdgeInto>
-  void begin(const RoadmapT& map, const NodePath<N>& path, EdgeInto edge_into, double resolution,
-             std::int8_t* verified) noexcept {
+  void begin(Validity valid, const RoadmapT& map, const NodePath<N>& path, EdgeInto edge_into,
+             double resolution, std::int8_t* verified) noexcept {
+    valid_ = valid;
     verified_ = verified;
     count_ = path.size() > 1 ? path.size() - 1 : 0;
     level_ = 1;
@@ -159,8 +158,8 @@ class PathSweep {
     return state_ = SegmentState::Blocked;
   }
 
-  Validity valid_;
-  Distance distance_;
+  Validity valid_{};
+  Distance distance_{};
   std::int8_t* verified_ = nullptr;
   std::array<EdgeId, N> edges_{};
   std::array<NodeId, N> from_{}, to_{};

@@ -93,7 +93,7 @@ class PrmPlanner {
   DefaultNeighborList near_;
   DefaultNodePath node_path_;
   PathSweep<static_cast<std::size_t>(kPathCapacity), PollingValidity> sweep_;
-  EdgeWalk<static_cast<std::size_t>(kPathCapacity), CheckerValidity> walk_{CheckerValidity{nullptr}};
+  EdgeWalk<static_cast<std::size_t>(kPathCapacity), CheckerValidity> walk_;
   std::array<std::int8_t, MaxEdges> edge_levels_{};  // per edge: bisection levels verified free (path_sweep.hpp)
 };
 
@@ -135,12 +135,12 @@ Status PrmPlanner<MaxNodes, MaxEdges>::search(NodeId start, NodeId goal, const P
   }
   Status stop = Status::Ok;
   if (request.params.lazy_order == LazyOrder::CoarseToFine) {
-    sweep_.set_validity(PollingValidity{&checker_, &request, &stop});
+    const PollingValidity polling{&checker_, &request, &stop};
     for (;;) {
       const SearchResult r = search_.astar(map_, start, goal, node_path_);
       if (r.status != Status::Ok) return r.status;
       if (!r.found) break;  // no candidate left
-      sweep_.begin(map_, node_path_, [this](NodeId n) noexcept { return search_.edge_into(n); },
+      sweep_.begin(polling, map_, node_path_, [this](NodeId n) noexcept { return search_.edge_into(n); },
                    request.params.edge_resolution, edge_levels_.data());
       const SegmentState swept = sweep_.advance(map_, 0);
       if (stop != Status::Ok) return stop;
@@ -158,13 +158,12 @@ Status PrmPlanner<MaxNodes, MaxEdges>::search(NodeId start, NodeId goal, const P
     stop = poll_stop(checker_, request);
     return stop == Status::Ok;
   };
-  walk_.set_validity(CheckerValidity{&checker_});
   for (;;) {
     const SearchResult r = search_.astar(map_, start, goal, node_path_);
     if (r.status != Status::Ok) return r.status;
     if (!r.found) break;  // no candidate left
-    walk_.begin(map_, node_path_, [this](NodeId n) noexcept { return search_.edge_into(n); },
-                request.params.edge_resolution);
+    walk_.begin(CheckerValidity{&checker_}, map_, node_path_,
+                [this](NodeId n) noexcept { return search_.edge_into(n); }, request.params.edge_resolution);
     SegmentState walked = SegmentState::Pending;
     while (walked == SegmentState::Pending && stop == Status::Ok) walked = walk_.advance(map_, 0, poll);
     if (stop != Status::Ok) return stop;

@@ -69,11 +69,10 @@ class RoadmapSearch {
         if (p.mode != EdgeMode::Lazy) return Status::Ok;
         const auto edge_into = [this](NodeId n) noexcept { return search_.edge_into(n); };
         if (p.lazy_order == LazyOrder::CoarseToFine) {
-          sweep_.set_validity(CheckerValidity{&ctx.checker});
-          sweep_.begin(map, node_path_, edge_into, p.edge_resolution, edge_levels_.data());
+          sweep_.begin(CheckerValidity{&ctx.checker}, map, node_path_, edge_into, p.edge_resolution,
+                       edge_levels_.data());
         } else {
-          walk_.set_validity(CheckerValidity{&ctx.checker});
-          walk_.begin(map, node_path_, edge_into, p.edge_resolution);
+          walk_.begin(CheckerValidity{&ctx.checker}, map, node_path_, edge_into, p.edge_resolution);
         }
         stage_ = Stage::LazyCheck;
         return Status::InProgress;
@@ -92,8 +91,8 @@ class RoadmapSearch {
 
   GraphSearch<Map::kMaxNodes> search_;
   DefaultNodePath node_path_;
-  PathSweep<kPath, CheckerValidity> sweep_{CheckerValidity{nullptr}};
-  EdgeWalk<kPath, CheckerValidity> walk_{CheckerValidity{nullptr}};
+  PathSweep<kPath, CheckerValidity> sweep_;
+  EdgeWalk<kPath, CheckerValidity> walk_;
   std::array<std::int8_t, Map::kMaxEdges> edge_levels_{};  // per edge: bisection levels verified free (path_sweep.hpp)
   NodeId start_ = kNoNode, goal_ = kNoNode;
   Stage stage_ = Stage::Components;
