@@ -62,7 +62,7 @@ TEST_CASE("the edge walk checks lazy_astar's points in lazy_astar's order, howev
       const SearchResult r = search->astar(*map, lc.start, lc.goal, path);
       REQUIRE(r.status == Status::Ok);
       if (!r.found) break;
-      walk.begin(valid, *map, path, [&](NodeId n) { return search->edge_into(n); }, lc.resolution);
+      walk.begin(valid, path, [&](NodeId n) { return search->edge_into(n); }, lc.resolution);
       SegmentState st = SegmentState::Pending;
       while ((st = walk.advance(*map, allowance)) == SegmentState::Pending) ++paused_total;
       if (st == SegmentState::Blocked) {
@@ -107,7 +107,7 @@ TEST_CASE("the edge walk asks before each edge and leaves an edge it may not che
   REQUIRE(search->astar(*map, 0, 3, path).found);
   std::vector<test::PointKey> seen;
   EdgeWalk<kPath, test::RecordingBall> walk;
-  walk.begin(test::RecordingBall{&far, &seen}, *map, path, [&](NodeId n) { return search->edge_into(n); }, 0.05);
+  walk.begin(test::RecordingBall{&far, &seen}, path, [&](NodeId n) { return search->edge_into(n); }, 0.05);
   int asked = 0;
   bool allow = false;
   const auto before = [&]() {
@@ -138,8 +138,7 @@ TEST_CASE("the edge walk asks before each edge and leaves an edge it may not che
   on_middle.radius = 0.05;
   std::vector<test::PointKey> seen_again;
   const std::size_t seen_before = seen.size();
-  walk.begin(test::RecordingBall{&on_middle, &seen_again}, *map, path,
-             [&](NodeId n) { return search->edge_into(n); }, 0.05);
+  walk.begin(test::RecordingBall{&on_middle, &seen_again}, path, [&](NodeId n) { return search->edge_into(n); }, 0.05);
   SegmentState st = SegmentState::Pending;
   while ((st = walk.advance(*map, 0)) == SegmentState::Pending) {
   }
@@ -166,7 +165,7 @@ TEST_CASE("the edge walk allocates nothing") {
   for (; rounds < 500; ++rounds) {
     const SearchResult r = search->astar(*map, 0, 39, *path);
     if (r.status != Status::Ok || !r.found) break;
-    walk->begin(test::PlainBall{&ball}, *map, *path, [&](NodeId n) noexcept { return search->edge_into(n); }, 0.02);
+    walk->begin(test::PlainBall{&ball}, *path, [&](NodeId n) noexcept { return search->edge_into(n); }, 0.02);
     SegmentState st = SegmentState::Pending;
     while ((st = walk->advance(*map, 2)) == SegmentState::Pending) {
     }

@@ -5,9 +5,10 @@
 // one — the order of plain lazy A*, resumable. LazyOrder::EdgeByEdge
 // of FIND PATH's search (find_path/search.hpp) and of the full-space PRM,
 // the alternative to the coarse-to-fine PathSweep (path_sweep.hpp), with
-// the same begin()/advance() contract, except that advance() returns after
-// each edge it finds free and asks the caller before each edge, so that a
-// budget or a cancel flag can be polled between edges. begin() takes the
+// the same begin()/advance() contract, except that begin() reads no roadmap
+// (the edges' states are read as the walk reaches them) and advance() returns
+// after each edge it finds free and asks the caller before each edge, so that
+// a budget or a cancel flag can be polled between edges. begin() takes the
 // validity functor and keeps it for the advance() calls of that path, so a
 // walk is default-constructed and belongs to no checker. Nothing allocates.
 #pragma once
@@ -28,9 +29,8 @@ class EdgeWalk {
   // Sets up the walk along `path`, checked with `valid`: edge_into(node) is
   // the roadmap edge by which the path reaches `node` (GraphSearch::edge_into).
   // Nothing is checked yet. `path` must outlive the walk.
-  template <class RoadmapT, class EdgeInto>
-  void begin(Validity valid, const RoadmapT&, const NodePath<N>& path, EdgeInto edge_into,
-             double resolution) noexcept {
+  template <class EdgeInto>
+  void begin(Validity valid, const NodePath<N>& path, EdgeInto edge_into, double resolution) noexcept {
     path_ = &path;
     count_ = path.size() > 1 ? path.size() - 1 : 0;
     for (std::size_t i = 0; i < count_; ++i) edges_[i] = edge_into(path[i + 1]);

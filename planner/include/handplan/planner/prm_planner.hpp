@@ -162,8 +162,8 @@ Status PrmPlanner<MaxNodes, MaxEdges>::search(NodeId start, NodeId goal, const P
     const SearchResult r = search_.astar(map_, start, goal, node_path_);
     if (r.status != Status::Ok) return r.status;
     if (!r.found) break;  // no candidate left
-    walk_.begin(CheckerValidity{&checker_}, map_, node_path_,
-                [this](NodeId n) noexcept { return search_.edge_into(n); }, request.params.edge_resolution);
+    walk_.begin(CheckerValidity{&checker_}, node_path_, [this](NodeId n) noexcept { return search_.edge_into(n); },
+                request.params.edge_resolution);
     SegmentState walked = SegmentState::Pending;
     while (walked == SegmentState::Pending && stop == Status::Ok) walked = walk_.advance(map_, 0, poll);
     if (stop != Status::Ok) return stop;

@@ -72,7 +72,7 @@ class RoadmapSearch {
           sweep_.begin(CheckerValidity{&ctx.checker}, map, node_path_, edge_into, p.edge_resolution,
                        edge_levels_.data());
         } else {
-          walk_.begin(CheckerValidity{&ctx.checker}, map, node_path_, edge_into, p.edge_resolution);
+          walk_.begin(CheckerValidity{&ctx.checker}, node_path_, edge_into, p.edge_resolution);
         }
         stage_ = Stage::LazyCheck;
         return Status::InProgress;
