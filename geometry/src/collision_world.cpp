@@ -41,11 +41,26 @@ std::uint64_t proof_fingerprint(const RobotModel& r) noexcept {
   for (int i = 0; i < r.shape_count; ++i) {
     const RobotShape& s = r.shapes[static_cast<std::size_t>(i)];
     f.all(s.frame, s.bound_p0, s.bound_p1, s.bound_radius);
+    // The shape itself (shapes_may_meet's proof).
+    const Shape& g = s.shape;
+    f.all(static_cast<int>(g.type), g.radius, g.half_length, g.half_extents, g.vertex_count, g.local);
+    for (int v = 0; v < g.vertex_count && v < kMaxHullVertices; ++v) f.add(g.vertices[static_cast<std::size_t>(v)]);
   }
   for (int i = 0; i < r.allowed_count; ++i) {
     f.all(r.allowed[static_cast<std::size_t>(i)].a, r.allowed[static_cast<std::size_t>(i)].b);
   }
   return f.h;
+}
+
+// Can the self pair meet within the joint ranges? Kept unless a proof says
+// no: the bound capsules stay apart, or (for pairs moved by few DOFs, whose
+// capsules overlap across a joint) the shapes do.
+constexpr int kCapsuleProofBoxes = 256;
+constexpr int kShapeProofDofs = 2;
+constexpr int kShapeProofBoxes = 512;
+bool pair_may_meet(const RobotModel& robot, const ShapePair& p) noexcept {
+  return detail::capsules_may_meet(robot, p.a, p.b, robot.self_padding, kCapsuleProofBoxes) &&
+         detail::shapes_may_meet(robot, p.a, p.b, robot.self_padding, kShapeProofDofs, kShapeProofBoxes);
 }
 
 }  // namespace
@@ -132,18 +147,17 @@ Status CollisionWorld::init(const RobotModel* robot, const Scene* scene) noexcep
   const std::uint64_t fingerprint = proof_fingerprint(*robot);
   if (proof_valid_ && fingerprint == proof_fingerprint_) return set_scene(scene);
   proof_valid_ = false;
-  constexpr int kProofBoxes = 256;
   hand_live_count_ = 0;
   for (int i = 0; i < hand_pair_count_; ++i) {
     const ShapePair& p = hand_pairs_[static_cast<std::size_t>(i)];
-    if (detail::capsules_may_meet(*robot, p.a, p.b, robot->self_padding, kProofBoxes)) {
+    if (pair_may_meet(*robot, p)) {
       hand_live_[static_cast<std::size_t>(hand_live_count_++)] = p;
     }
   }
   arm_live_count_ = 0;
   for (int i = 0; i < arm_pair_count_; ++i) {
     const ShapePair& p = arm_pairs_[static_cast<std::size_t>(i)];
-    if (detail::capsules_may_meet(*robot, p.a, p.b, robot->self_padding, kProofBoxes)) {
+    if (pair_may_meet(*robot, p)) {
       arm_live_[static_cast<std::size_t>(arm_live_count_++)] = p;
     }
   }

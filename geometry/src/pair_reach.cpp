@@ -28,18 +28,76 @@ void segment_box(const IvPose& p, const Vec3& p0, const Vec3& p1, Iv out[3]) noe
   }
 }
 
-// The proof's working set (two frame chains and the branch-and-bound stack,
-// ~39 KB at the host's capacities) lives in static storage, not on the
-// stack, so that the init-time frame stays small on a microcontroller; raw
-// bytes, constructed afresh by each proof (no static constructor, nothing in
-// .data). capsules_may_meet is therefore not reentrant: robots are
-// initialized from one thread (docs/FIRMWARE.md, "Thread model").
+// The proofs' working set (two frame chains, the branch-and-bound stack and
+// two shapes' core points, ~41 KB at the host's capacities) lives in static
+// storage, not on the stack, so that the init-time frame stays small on a
+// microcontroller; raw bytes, constructed afresh by each proof (no static
+// constructor, nothing in .data). The proofs are therefore not reentrant:
+// robots are initialized from one thread (docs/FIRMWARE.md, "Thread model").
 constexpr int kStack = 64;
 struct ProofScratch {
   Chain ca, cb;
   std::array<Box, kStack> stack{};
+  // The shapes' core points in their frames (shapes_may_meet).
+  std::array<Vec3, kMaxHullVertices> core_a{}, core_b{};
 };
 alignas(ProofScratch) unsigned char g_scratch_bytes[sizeof(ProofScratch)];
+
+// A shape's core as points in its frame (shape.local applied) plus a radius:
+// the shape is the points' hull grown by the radius. Convex hulls, boxes,
+// capsules and spheres; false for a cylinder (no finite point set) or an
+// empty hull.
+bool core_points(const Shape& s, std::array<Vec3, kMaxHullVertices>& out, int& count, double& radius) noexcept {
+  count = 0;
+  radius = 0.0;
+  switch (s.type) {
+    case ShapeType::Sphere:
+      out[0] = s.local.t;
+      count = 1;
+      radius = s.radius;
+      return true;
+    case ShapeType::Capsule:
+      out[0] = s.local.apply(Vec3(0.0, 0.0, -s.half_length));
+      out[1] = s.local.apply(Vec3(0.0, 0.0, s.half_length));
+      count = 2;
+      radius = s.radius;
+      return true;
+    case ShapeType::Box:
+      for (int k = 0; k < 8; ++k) {
+        const Vec3 c((k & 1) ? s.half_extents.x() : -s.half_extents.x(), (k & 2) ? s.half_extents.y() : -s.half_extents.y(),
+                     (k & 4) ? s.half_extents.z() : -s.half_extents.z());
+        out[static_cast<std::size_t>(k)] = s.local.apply(c);
+      }
+      count = 8;
+      return true;
+    case ShapeType::Convex: {
+      const int n = s.vertex_count < kMaxHullVertices ? s.vertex_count : kMaxHullVertices;
+      for (int i = 0; i < n; ++i) out[static_cast<std::size_t>(i)] = s.local.apply(s.vertices[static_cast<std::size_t>(i)]);
+      count = n;
+      return n > 0;
+    }
+    case ShapeType::Cylinder: return false;
+  }
+  return false;
+}
+
+// An upper bound of max over the points of u.(R p + t) for every pose in the
+// interval pose P (u in P's outer frame).
+double support_bound(const IvPose& P, const std::array<Vec3, kMaxHullVertices>& pts, int count, const Vec3& u) noexcept {
+  // w = u^T R as intervals, then u.(R p + t) = w.p + u.t.
+  Iv w[3], ut = point(0.0);
+  for (std::size_t j = 0; j < 3; ++j) {
+    w[j] = u.x() * P.R[0][j] + u.y() * P.R[1][j] + u.z() * P.R[2][j];
+  }
+  for (std::size_t i = 0; i < 3; ++i) ut = ut + u[static_cast<Eigen::Index>(i)] * P.t[i];
+  double best = -1e300;
+  for (int k = 0; k < count; ++k) {
+    const Vec3& p = pts[static_cast<std::size_t>(k)];
+    const double h = (p.x() * w[0] + p.y() * w[1] + p.z() * w[2]).hi;
+    best = h > best ? h : best;
+  }
+  return best + ut.hi;
+}
 
 }  // namespace
 
@@ -119,6 +177,112 @@ bool capsules_may_meet(const RobotModel& robot, int a, int b, double pad, int ma
       mid[sk] = 0.5 * (box.lo[sk] + box.hi[sk]);
     }
     if (meet_at(mid)) return true;
+    if (n == 0 || depth + 2 > kStack) return true;
+    int widest = 0;
+    for (int i = 1; i < n; ++i) {
+      const auto w = static_cast<std::size_t>(widest), c = static_cast<std::size_t>(i);
+      if (box.hi[c] - box.lo[c] > box.hi[w] - box.lo[w]) widest = i;
+    }
+    const auto w = static_cast<std::size_t>(widest);
+    const double half = 0.5 * (box.lo[w] + box.hi[w]);
+    Box lower = box, upper = box;
+    lower.hi[w] = half;
+    upper.lo[w] = half;
+    stack[static_cast<std::size_t>(depth++)] = upper;
+    stack[static_cast<std::size_t>(depth++)] = lower;
+  }
+  return false;
+}
+
+bool shapes_may_meet(const RobotModel& robot, int a, int b, double pad, int max_dofs, int max_boxes) noexcept {
+  const RobotShape& sa = robot.shapes[static_cast<std::size_t>(a)];
+  const RobotShape& sb = robot.shapes[static_cast<std::size_t>(b)];
+  const int top = common_ancestor(robot, sa.frame, sb.frame);
+  ProofScratch& scratch = *new (g_scratch_bytes) ProofScratch();
+  Chain& ca = scratch.ca;
+  Chain& cb = scratch.cb;
+  if (!chain_below(robot, sa.frame, top, ca) || !chain_below(robot, sb.frame, top, cb)) return true;
+  int na = 0, nb = 0;
+  double ra = 0.0, rb = 0.0;
+  if (!core_points(sa.shape, scratch.core_a, na, ra) || !core_points(sb.shape, scratch.core_b, nb, rb)) return true;
+
+  std::array<int, kMaxDofs> slot{};
+  slot.fill(-1);
+  int n = 0;
+  Box root;
+  for (const Chain* c : {&ca, &cb}) {
+    for (int k = 0; k < c->count; ++k) {
+      const int d = robot.frames[static_cast<std::size_t>(c->frames[static_cast<std::size_t>(k)])].dof;
+      if (d < 0 || d >= robot.dof_count) {
+        if (d >= robot.dof_count) return true;
+        continue;
+      }
+      if (slot[static_cast<std::size_t>(d)] >= 0) continue;
+      if (n == max_dofs) return true;  // too many DOFs for a proof within the budget
+      const DofModel& m = robot.dofs[static_cast<std::size_t>(d)];
+      if (!(m.lower <= m.upper)) return true;
+      slot[static_cast<std::size_t>(d)] = n;
+      root.lo[static_cast<std::size_t>(n)] = m.lower - kCullRangeSlack;
+      root.hi[static_cast<std::size_t>(n)] = m.upper + kCullRangeSlack;
+      ++n;
+    }
+  }
+
+  // What the proof must leave between the inflated shapes: the narrow
+  // phase's band (it answers "apart" beyond 1e-7 of the reach) with room,
+  // and the distance slack against the interval rounding.
+  const double reach = bounding_sphere(sa.shape).radius + bounding_sphere(sb.shape).radius + pad;
+  const double need = 1e-6 * reach + kCullDistanceSlack;
+  auto placed_at = [&](const std::array<double, kMaxDofs>& q, PlacedShape& pa, PlacedShape& pb) {
+    pa = PlacedShape{&sa.shape, chain_pose_at(ca, q, slot) * sa.shape.local, pad};
+    pb = PlacedShape{&sb.shape, chain_pose_at(cb, q, slot) * sb.shape.local, 0.0};
+  };
+  // Witnesses first, as capsules_may_meet does.
+  std::uint64_t state = 0x9E3779B97F4A7C15ULL * static_cast<std::uint64_t>(a * kMaxRobotShapes + b + 1);
+  for (int i = 0; i < kWitnessSamples; ++i) {
+    std::array<double, kMaxDofs> q{};
+    for (int k = 0; k < n; ++k) {
+      state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+      const double u = static_cast<double>(state >> 11) * (1.0 / 9007199254740992.0);
+      const auto sk = static_cast<std::size_t>(k);
+      q[sk] = root.lo[sk] + u * (root.hi[sk] - root.lo[sk]);
+    }
+    PlacedShape pa, pb;
+    placed_at(q, pa, pb);
+    if (shapes_intersect(pa, pb)) return true;
+  }
+
+  std::array<Box, kStack>& stack = scratch.stack;
+  int depth = 0;
+  stack[static_cast<std::size_t>(depth++)] = root;
+  int evaluated = 0;
+  while (depth > 0) {
+    const Box box = stack[static_cast<std::size_t>(--depth)];
+    if (++evaluated > max_boxes) return true;
+    std::array<double, kMaxDofs> mid{};
+    for (int k = 0; k < n; ++k) {
+      const auto sk = static_cast<std::size_t>(k);
+      mid[sk] = 0.5 * (box.lo[sk] + box.hi[sk]);
+    }
+    // At the box's centre: a contact is a witness; else the separating
+    // direction libccd certifies (or the line of centres) is the axis whose
+    // gap is bounded over the whole box.
+    PlacedShape pa, pb;
+    placed_at(mid, pa, pb);
+    Vec3 axis = Vec3::Zero();
+    if (shapes_intersect(pa, pb, CcdSettings{}, nullptr, &axis)) return true;
+    if (!(axis.squaredNorm() > 0.0)) {
+      axis = pb.pose.apply(bounding_sphere(sb.shape).center) - pa.pose.apply(bounding_sphere(sa.shape).center);
+    }
+    bool proven = false;
+    const double norm = axis.norm();
+    if (norm > 0.0 && std::isfinite(norm)) {
+      const Vec3 u = axis / norm;
+      const double ha = support_bound(chain_pose(ca, box, slot), scratch.core_a, na, u) + ra + pad;
+      const double hb = support_bound(chain_pose(cb, box, slot), scratch.core_b, nb, -u) + rb;
+      proven = -(ha + hb) > need;
+    }
+    if (proven) continue;
     if (n == 0 || depth + 2 > kStack) return true;
     int widest = 0;
     for (int i = 1; i < n; ++i) {

@@ -25,5 +25,19 @@ inline constexpr double kCullDistanceSlack = 1e-9;
 // where the capsules do meet: true.
 bool capsules_may_meet(const RobotModel& robot, int a, int b, double pad, int max_boxes) noexcept;
 
+// The same proof for the shapes themselves (shape a inflated by `pad`), for
+// pairs whose bound capsules do meet (a finger's distal and proximal links
+// across the medial one): false only when it is proven that in every joint
+// vector within the widened ranges the shapes are apart by more than
+// 1e-6 of their reach (the narrow phase then answers "apart": it is tight
+// beyond 1e-7, docs/COLLISION.md) plus kCullDistanceSlack. Each box of the
+// branch and bound takes the separating direction the narrow phase finds at
+// its centre and bounds both shapes' support along it over the whole box by
+// interval kinematics. Only for pairs moved by at most `max_dofs` DOFs (the
+// boxes needed grow as a power of the DOFs) and shapes with a finite core
+// (hulls, boxes, capsules, spheres); else, out of budget, or a contact
+// found: true.
+bool shapes_may_meet(const RobotModel& robot, int a, int b, double pad, int max_dofs, int max_boxes) noexcept;
+
 
 }  // namespace handplan::detail

@@ -96,6 +96,80 @@ TEST_CASE("fast and reference collision checks agree on random configurations of
   }
 }
 
+namespace {
+
+// Joint values uniform in the ranges, each DOF at one of its range ends a
+// quarter of the time (the proofs' boxes are tightest there).
+DofVector range_or_end(const RobotModel& r, Rng& rng) {
+  DofVector q = test::uniform_in_ranges(r, rng);
+  for (int d = 0; d < r.dof_count; ++d) {
+    const DofModel& m = r.dofs[static_cast<std::size_t>(d)];
+    const double u = rng.uniform();
+    if (u < 0.125) q[d] = m.lower;
+    else if (u < 0.25) q[d] = m.upper;
+  }
+  return q;
+}
+
+bool is_live(const CollisionWorld& w, const ShapePair& p, bool hand) {
+  const int n = hand ? w.hand_live_count() : w.arm_live_count();
+  for (int i = 0; i < n; ++i) {
+    const ShapePair& l = hand ? w.hand_live(i) : w.arm_live(i);
+    if (l.a == p.a && l.b == p.b) return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+TEST_CASE("every self pair the init-time proofs drop stays apart on seeded configurations") {
+  // The pairs dropped although their bound capsules meet (the shape proof's
+  // work: a finger's distal and proximal links) are counted apart; on the
+  // SAH there must be some, and every dropped pair's exact narrow phase must
+  // answer "apart" in every sampled configuration, range ends included.
+  for (const char* name : {"iros09-scenario1", "tx90-scenario1", "sah-panda-bookshelf-0034", "sah-ur5-table-pick-0009"}) {
+    CAPTURE(std::string(name));
+    const io::ScenarioFile s = scenario(name);
+    const RobotModel& r = *s.robot;
+    auto world = std::make_unique<CollisionWorld>();
+    REQUIRE(world->init(s.robot.get(), s.scene.get()) == Status::Ok);
+    Rng rng(test::sweep_seed(1) + 11);
+    const int n = test::sweep_count(2000);
+    FramePoses poses;
+    int dropped = 0, capsules_meet = 0;
+    for (const bool hand : {true, false}) {
+      const int count = hand ? world->hand_pair_count() : world->arm_pair_count();
+      for (int i = 0; i < count; ++i) {
+        const ShapePair& p = hand ? world->hand_pair(i) : world->arm_pair(i);
+        if (is_live(*world, p, hand)) continue;
+        ++dropped;
+        const RobotShape& sa = r.shapes[static_cast<std::size_t>(p.a)];
+        const RobotShape& sb = r.shapes[static_cast<std::size_t>(p.b)];
+        CAPTURE(std::string(sa.name.c_str()) + " / " + sb.name.c_str());
+        bool meet = false;
+        for (int k = 0; k < n; ++k) {
+          forward_kinematics(r, range_or_end(r, rng), poses);
+          const Pose& fa = poses.world[static_cast<std::size_t>(sa.frame)];
+          const Pose& fb = poses.world[static_cast<std::size_t>(sb.frame)];
+          const PlacedShape pa{&sa.shape, fa * sa.shape.local, r.self_padding};
+          const PlacedShape pb{&sb.shape, fb * sb.shape.local, 0.0};
+          REQUIRE_FALSE(shapes_intersect(pa, pb));
+          const double reach = sa.bound_radius + sb.bound_radius + r.self_padding;
+          meet = meet || segment_segment_distance_sq(fa.apply(sa.bound_p0), fa.apply(sa.bound_p1), fb.apply(sb.bound_p0),
+                                                     fb.apply(sb.bound_p1)) <= reach * reach;
+        }
+        capsules_meet += meet ? 1 : 0;
+      }
+    }
+    MESSAGE(std::string(name) << ": " << world->hand_live_count() << " of " << world->hand_pair_count()
+                              << " hand pairs live, " << world->arm_live_count() << " of " << world->arm_pair_count()
+                              << " arm pairs; " << dropped << " dropped, " << capsules_meet
+                              << " of them with meeting bound capsules (the shape proof's)");
+    CHECK(dropped > 0);
+    CHECK(capsules_meet > 0);
+  }
+}
+
 TEST_CASE("a configuration outside the joint ranges is checked against every self pair") {
   const io::ScenarioFile s = scenario("iros09-scenario1");
   auto world = std::make_unique<CollisionWorld>();

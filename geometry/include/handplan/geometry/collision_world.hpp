@@ -119,9 +119,12 @@ class CollisionWorld {
   int hand_pair_count() const noexcept { return hand_pair_count_; }
   int arm_pair_count() const noexcept { return arm_pair_count_; }
   const ShapePair& hand_pair(int i) const noexcept { return hand_pairs_[static_cast<std::size_t>(i)]; }
+  const ShapePair& arm_pair(int i) const noexcept { return arm_pairs_[static_cast<std::size_t>(i)]; }
   // The pairs left after the init-time proof (the ones that can meet).
   int hand_live_count() const noexcept { return hand_live_count_; }
   int arm_live_count() const noexcept { return arm_live_count_; }
+  const ShapePair& hand_live(int i) const noexcept { return hand_live_[static_cast<std::size_t>(i)]; }
+  const ShapePair& arm_live(int i) const noexcept { return arm_live_[static_cast<std::size_t>(i)]; }
 
   // false: the reference path (every self pair, no shortcuts before the
   // narrow phase): the tests compare it with the default on random sweeps.
