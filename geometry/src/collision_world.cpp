@@ -127,9 +127,10 @@ Status CollisionWorld::init(const RobotModel* robot, const Scene* scene) noexcep
       }
     }
   }
-  // Drop the pairs whose bound capsules are proven apart over the joint
-  // ranges: pair_free answers them "free" by the capsule test anyway. The
-  // proof takes milliseconds; a re-init with the same robot data reuses it.
+  // Drop the pairs proven apart over the joint ranges (pair_may_meet):
+  // pair_free answers them "free" anyway, by the capsule test or the narrow
+  // phase. The proofs take milliseconds; a re-init with the same robot data
+  // reuses them.
   for (int d = 0; d < robot->dof_count; ++d) {
     range_lo_[static_cast<std::size_t>(d)] = robot->dofs[static_cast<std::size_t>(d)].lower - detail::kCullRangeSlack;
     range_hi_[static_cast<std::size_t>(d)] = robot->dofs[static_cast<std::size_t>(d)].upper + detail::kCullRangeSlack;

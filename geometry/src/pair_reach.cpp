@@ -99,47 +99,55 @@ double support_bound(const IvPose& P, const std::array<Vec3, kMaxHullVertices>& 
   return best + ut.hi;
 }
 
-}  // namespace
-
-bool capsules_may_meet(const RobotModel& robot, int a, int b, double pad, int max_boxes) noexcept {
-  const RobotShape& sa = robot.shapes[static_cast<std::size_t>(a)];
-  const RobotShape& sb = robot.shapes[static_cast<std::size_t>(b)];
-  const int top = common_ancestor(robot, sa.frame, sb.frame);
-  ProofScratch& scratch = *new (g_scratch_bytes) ProofScratch();
-  Chain& ca = scratch.ca;
-  Chain& cb = scratch.cb;
-  if (!chain_below(robot, sa.frame, top, ca) || !chain_below(robot, sb.frame, top, cb)) return true;
-
-  // The DOFs that move either shape relative to the common ancestor.
+// One pair's proof: the two frame chains below the common ancestor and the
+// DOFs that move them (slot: DOF -> box entry; root: their widened ranges).
+struct PairSetup {
+  const RobotShape* sa = nullptr;
+  const RobotShape* sb = nullptr;
   std::array<int, kMaxDofs> slot{};
-  slot.fill(-1);
   int n = 0;
   Box root;
-  for (const Chain* c : {&ca, &cb}) {
+};
+
+// False when no proof can be made: a chain or DOF out of the robot's
+// bounds, an empty range, or more than max_dofs DOFs.
+bool set_up(const RobotModel& robot, int a, int b, int max_dofs, ProofScratch& scratch, PairSetup& p) noexcept {
+  p.sa = &robot.shapes[static_cast<std::size_t>(a)];
+  p.sb = &robot.shapes[static_cast<std::size_t>(b)];
+  const int top = common_ancestor(robot, p.sa->frame, p.sb->frame);
+  if (!chain_below(robot, p.sa->frame, top, scratch.ca) || !chain_below(robot, p.sb->frame, top, scratch.cb)) return false;
+  p.slot.fill(-1);
+  p.n = 0;
+  for (const Chain* c : {&scratch.ca, &scratch.cb}) {
     for (int k = 0; k < c->count; ++k) {
       const int d = robot.frames[static_cast<std::size_t>(c->frames[static_cast<std::size_t>(k)])].dof;
-      if (d < 0 || d >= robot.dof_count) {
-        if (d >= robot.dof_count) return true;
-        continue;
-      }
-      if (slot[static_cast<std::size_t>(d)] >= 0) continue;
+      if (d >= robot.dof_count) return false;
+      if (d < 0 || p.slot[static_cast<std::size_t>(d)] >= 0) continue;
+      if (p.n == max_dofs) return false;
       const DofModel& m = robot.dofs[static_cast<std::size_t>(d)];
-      if (!(m.lower <= m.upper)) return true;
-      slot[static_cast<std::size_t>(d)] = n;
-      root.lo[static_cast<std::size_t>(n)] = m.lower - kCullRangeSlack;
-      root.hi[static_cast<std::size_t>(n)] = m.upper + kCullRangeSlack;
-      ++n;
+      if (!(m.lower <= m.upper)) return false;
+      const auto sn = static_cast<std::size_t>(p.n);
+      p.slot[static_cast<std::size_t>(d)] = p.n;
+      p.root.lo[sn] = m.lower - kCullRangeSlack;
+      p.root.hi[sn] = m.upper + kCullRangeSlack;
+      ++p.n;
     }
   }
+  return true;
+}
 
-  const double reach = sa.bound_radius + sb.bound_radius + pad + kCullDistanceSlack;
-  auto meet_at = [&](const std::array<double, kMaxDofs>& q) {
-    const Pose pa = chain_pose_at(ca, q, slot), pb = chain_pose_at(cb, q, slot);
-    return segment_segment_distance_sq(pa.apply(sa.bound_p0), pa.apply(sa.bound_p1), pb.apply(sb.bound_p0),
-                                       pb.apply(sb.bound_p1)) <= reach * reach;
-  };
-  // Witnesses first (cheap, and a pair that meets somewhere is kept anyway):
-  // seeded random joint vectors of the pair's DOFs.
+// What a proof decides about one box of the branch and bound.
+enum class BoxVerdict { Apart, Meets, Split };
+
+// The branch and bound both proofs share: seeded random witnesses of the
+// pair's DOFs first (cheap, and a pair that meets somewhere is kept anyway),
+// then boxes, each split at its widest DOF until `decide` proves it apart.
+// witness(q): the pair meets at q. decide(box, centre). True: the pair may
+// meet (a witness, a box that meets, or out of budget or stack).
+template <class Witness, class Decide>
+bool branch_and_bound(const PairSetup& p, int a, int b, int max_boxes, std::array<Box, kStack>& stack, Witness witness,
+                      Decide decide) noexcept {
+  const int n = p.n;
   std::uint64_t state = 0x9E3779B97F4A7C15ULL * static_cast<std::uint64_t>(a * kMaxRobotShapes + b + 1);
   for (int i = 0; i < kWitnessSamples; ++i) {
     std::array<double, kMaxDofs> q{};
@@ -147,37 +155,24 @@ bool capsules_may_meet(const RobotModel& robot, int a, int b, double pad, int ma
       state = state * 6364136223846793005ULL + 1442695040888963407ULL;
       const double u = static_cast<double>(state >> 11) * (1.0 / 9007199254740992.0);
       const auto sk = static_cast<std::size_t>(k);
-      q[sk] = root.lo[sk] + u * (root.hi[sk] - root.lo[sk]);
+      q[sk] = p.root.lo[sk] + u * (p.root.hi[sk] - p.root.lo[sk]);
     }
-    if (meet_at(q)) return true;
+    if (witness(q)) return true;
   }
-
-  std::array<Box, kStack>& stack = scratch.stack;
   int depth = 0;
-  stack[static_cast<std::size_t>(depth++)] = root;
+  stack[static_cast<std::size_t>(depth++)] = p.root;
   int evaluated = 0;
   while (depth > 0) {
     const Box box = stack[static_cast<std::size_t>(--depth)];
     if (++evaluated > max_boxes) return true;
-    Iv ba[3], bb[3];
-    segment_box(chain_pose(ca, box, slot), sa.bound_p0, sa.bound_p1, ba);
-    segment_box(chain_pose(cb, box, slot), sb.bound_p0, sb.bound_p1, bb);
-    double gap_sq = 0.0;
-    for (int i = 0; i < 3; ++i) {
-      double g = bb[i].lo - ba[i].hi;
-      const double g2 = ba[i].lo - bb[i].hi;
-      g = g2 > g ? g2 : g;
-      if (g > 0.0) gap_sq += g * g;
-    }
-    if (gap_sq > reach * reach) continue;  // apart in the whole box
-    // A witness: at the box's centre the capsules meet, so the pair is needed.
     std::array<double, kMaxDofs> mid{};
     for (int k = 0; k < n; ++k) {
       const auto sk = static_cast<std::size_t>(k);
       mid[sk] = 0.5 * (box.lo[sk] + box.hi[sk]);
     }
-    if (meet_at(mid)) return true;
-    if (n == 0 || depth + 2 > kStack) return true;
+    const BoxVerdict v = decide(box, mid);
+    if (v == BoxVerdict::Apart) continue;
+    if (v == BoxVerdict::Meets || n == 0 || depth + 2 > kStack) return true;
     int widest = 0;
     for (int i = 1; i < n; ++i) {
       const auto w = static_cast<std::size_t>(widest), c = static_cast<std::size_t>(i);
@@ -194,110 +189,84 @@ bool capsules_may_meet(const RobotModel& robot, int a, int b, double pad, int ma
   return false;
 }
 
-bool shapes_may_meet(const RobotModel& robot, int a, int b, double pad, int max_dofs, int max_boxes) noexcept {
-  const RobotShape& sa = robot.shapes[static_cast<std::size_t>(a)];
-  const RobotShape& sb = robot.shapes[static_cast<std::size_t>(b)];
-  const int top = common_ancestor(robot, sa.frame, sb.frame);
+}  // namespace
+
+bool capsules_may_meet(const RobotModel& robot, int a, int b, double pad, int max_boxes) noexcept {
   ProofScratch& scratch = *new (g_scratch_bytes) ProofScratch();
-  Chain& ca = scratch.ca;
-  Chain& cb = scratch.cb;
-  if (!chain_below(robot, sa.frame, top, ca) || !chain_below(robot, sb.frame, top, cb)) return true;
+  PairSetup p;
+  if (!set_up(robot, a, b, kMaxDofs, scratch, p)) return true;
+  const RobotShape& sa = *p.sa;
+  const RobotShape& sb = *p.sb;
+  const Chain& ca = scratch.ca;
+  const Chain& cb = scratch.cb;
+  const double reach = sa.bound_radius + sb.bound_radius + pad + kCullDistanceSlack;
+  auto meet_at = [&](const std::array<double, kMaxDofs>& q) {
+    const Pose pa = chain_pose_at(ca, q, p.slot), pb = chain_pose_at(cb, q, p.slot);
+    return segment_segment_distance_sq(pa.apply(sa.bound_p0), pa.apply(sa.bound_p1), pb.apply(sb.bound_p0),
+                                       pb.apply(sb.bound_p1)) <= reach * reach;
+  };
+  auto decide = [&](const Box& box, const std::array<double, kMaxDofs>& mid) {
+    Iv ba[3], bb[3];
+    segment_box(chain_pose(ca, box, p.slot), sa.bound_p0, sa.bound_p1, ba);
+    segment_box(chain_pose(cb, box, p.slot), sb.bound_p0, sb.bound_p1, bb);
+    double gap_sq = 0.0;
+    for (int i = 0; i < 3; ++i) {
+      double g = bb[i].lo - ba[i].hi;
+      const double g2 = ba[i].lo - bb[i].hi;
+      g = g2 > g ? g2 : g;
+      if (g > 0.0) gap_sq += g * g;
+    }
+    if (gap_sq > reach * reach) return BoxVerdict::Apart;
+    // A witness: at the box's centre the capsules meet, so the pair is needed.
+    return meet_at(mid) ? BoxVerdict::Meets : BoxVerdict::Split;
+  };
+  return branch_and_bound(p, a, b, max_boxes, scratch.stack, meet_at, decide);
+}
+
+bool shapes_may_meet(const RobotModel& robot, int a, int b, double pad, int max_dofs, int max_boxes) noexcept {
+  ProofScratch& scratch = *new (g_scratch_bytes) ProofScratch();
+  PairSetup p;
+  if (!set_up(robot, a, b, max_dofs, scratch, p)) return true;
+  const RobotShape& sa = *p.sa;
+  const RobotShape& sb = *p.sb;
+  const Chain& ca = scratch.ca;
+  const Chain& cb = scratch.cb;
   int na = 0, nb = 0;
   double ra = 0.0, rb = 0.0;
   if (!core_points(sa.shape, scratch.core_a, na, ra) || !core_points(sb.shape, scratch.core_b, nb, rb)) return true;
-
-  std::array<int, kMaxDofs> slot{};
-  slot.fill(-1);
-  int n = 0;
-  Box root;
-  for (const Chain* c : {&ca, &cb}) {
-    for (int k = 0; k < c->count; ++k) {
-      const int d = robot.frames[static_cast<std::size_t>(c->frames[static_cast<std::size_t>(k)])].dof;
-      if (d < 0 || d >= robot.dof_count) {
-        if (d >= robot.dof_count) return true;
-        continue;
-      }
-      if (slot[static_cast<std::size_t>(d)] >= 0) continue;
-      if (n == max_dofs) return true;  // too many DOFs for a proof within the budget
-      const DofModel& m = robot.dofs[static_cast<std::size_t>(d)];
-      if (!(m.lower <= m.upper)) return true;
-      slot[static_cast<std::size_t>(d)] = n;
-      root.lo[static_cast<std::size_t>(n)] = m.lower - kCullRangeSlack;
-      root.hi[static_cast<std::size_t>(n)] = m.upper + kCullRangeSlack;
-      ++n;
-    }
-  }
-
   // What the proof must leave between the inflated shapes: the narrow
   // phase's band (it answers "apart" beyond 1e-7 of the reach) with room,
   // and the distance slack against the interval rounding.
   const double reach = bounding_sphere(sa.shape).radius + bounding_sphere(sb.shape).radius + pad;
   const double need = 1e-6 * reach + kCullDistanceSlack;
   auto placed_at = [&](const std::array<double, kMaxDofs>& q, PlacedShape& pa, PlacedShape& pb) {
-    pa = PlacedShape{&sa.shape, chain_pose_at(ca, q, slot) * sa.shape.local, pad};
-    pb = PlacedShape{&sb.shape, chain_pose_at(cb, q, slot) * sb.shape.local, 0.0};
+    pa = PlacedShape{&sa.shape, chain_pose_at(ca, q, p.slot) * sa.shape.local, pad};
+    pb = PlacedShape{&sb.shape, chain_pose_at(cb, q, p.slot) * sb.shape.local, 0.0};
   };
-  // Witnesses first, as capsules_may_meet does.
-  std::uint64_t state = 0x9E3779B97F4A7C15ULL * static_cast<std::uint64_t>(a * kMaxRobotShapes + b + 1);
-  for (int i = 0; i < kWitnessSamples; ++i) {
-    std::array<double, kMaxDofs> q{};
-    for (int k = 0; k < n; ++k) {
-      state = state * 6364136223846793005ULL + 1442695040888963407ULL;
-      const double u = static_cast<double>(state >> 11) * (1.0 / 9007199254740992.0);
-      const auto sk = static_cast<std::size_t>(k);
-      q[sk] = root.lo[sk] + u * (root.hi[sk] - root.lo[sk]);
-    }
+  auto meet_at = [&](const std::array<double, kMaxDofs>& q) {
     PlacedShape pa, pb;
     placed_at(q, pa, pb);
-    if (shapes_intersect(pa, pb)) return true;
-  }
-
-  std::array<Box, kStack>& stack = scratch.stack;
-  int depth = 0;
-  stack[static_cast<std::size_t>(depth++)] = root;
-  int evaluated = 0;
-  while (depth > 0) {
-    const Box box = stack[static_cast<std::size_t>(--depth)];
-    if (++evaluated > max_boxes) return true;
-    std::array<double, kMaxDofs> mid{};
-    for (int k = 0; k < n; ++k) {
-      const auto sk = static_cast<std::size_t>(k);
-      mid[sk] = 0.5 * (box.lo[sk] + box.hi[sk]);
-    }
+    return shapes_intersect(pa, pb);
+  };
+  auto decide = [&](const Box& box, const std::array<double, kMaxDofs>& mid) {
     // At the box's centre: a contact is a witness; else the separating
     // direction libccd certifies (or the line of centres) is the axis whose
     // gap is bounded over the whole box.
     PlacedShape pa, pb;
     placed_at(mid, pa, pb);
     Vec3 axis = Vec3::Zero();
-    if (shapes_intersect(pa, pb, CcdSettings{}, nullptr, &axis)) return true;
+    if (shapes_intersect(pa, pb, CcdSettings{}, nullptr, &axis)) return BoxVerdict::Meets;
     if (!(axis.squaredNorm() > 0.0)) {
       axis = pb.pose.apply(bounding_sphere(sb.shape).center) - pa.pose.apply(bounding_sphere(sa.shape).center);
     }
-    bool proven = false;
     const double norm = axis.norm();
-    if (norm > 0.0 && std::isfinite(norm)) {
-      const Vec3 u = axis / norm;
-      const double ha = support_bound(chain_pose(ca, box, slot), scratch.core_a, na, u) + ra + pad;
-      const double hb = support_bound(chain_pose(cb, box, slot), scratch.core_b, nb, -u) + rb;
-      proven = -(ha + hb) > need;
-    }
-    if (proven) continue;
-    if (n == 0 || depth + 2 > kStack) return true;
-    int widest = 0;
-    for (int i = 1; i < n; ++i) {
-      const auto w = static_cast<std::size_t>(widest), c = static_cast<std::size_t>(i);
-      if (box.hi[c] - box.lo[c] > box.hi[w] - box.lo[w]) widest = i;
-    }
-    const auto w = static_cast<std::size_t>(widest);
-    const double half = 0.5 * (box.lo[w] + box.hi[w]);
-    Box lower = box, upper = box;
-    lower.hi[w] = half;
-    upper.lo[w] = half;
-    stack[static_cast<std::size_t>(depth++)] = upper;
-    stack[static_cast<std::size_t>(depth++)] = lower;
-  }
-  return false;
+    if (!(norm > 0.0) || !std::isfinite(norm)) return BoxVerdict::Split;
+    const Vec3 u = axis / norm;
+    const double ha = support_bound(chain_pose(ca, box, p.slot), scratch.core_a, na, u) + ra + pad;
+    const double hb = support_bound(chain_pose(cb, box, p.slot), scratch.core_b, nb, -u) + rb;
+    return -(ha + hb) > need ? BoxVerdict::Apart : BoxVerdict::Split;
+  };
+  return branch_and_bound(p, a, b, max_boxes, scratch.stack, meet_at, decide);
 }
 
 }  // namespace handplan::detail

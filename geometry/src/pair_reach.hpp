@@ -1,9 +1,9 @@
-// Which self-collision pairs can ever meet (private to geometry/src): a
-// proof, by interval arithmetic over the joint ranges on the kinematic tree,
-// that two shapes' broad-phase capsules stay apart in every configuration.
-// A pair so proven is always answered "free" by the capsule test of
-// CollisionWorld::pair_free, so skipping it changes no verdict. See
-// docs/PERFORMANCE.md.
+// Which self-collision pairs can ever meet (private to geometry/src): proofs,
+// by interval arithmetic over the joint ranges on the kinematic tree, that
+// two shapes' broad-phase capsules, or the shapes themselves, stay apart in
+// every configuration. A pair so proven is always answered "free" by
+// CollisionWorld::pair_free (by the capsule test, or by the narrow phase),
+// so skipping it changes no verdict. See docs/PERFORMANCE.md.
 #pragma once
 
 #include "handplan/geometry/robot_model.hpp"
