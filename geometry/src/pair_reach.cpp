@@ -104,6 +104,8 @@ double support_bound(const IvPose& P, const std::array<Vec3, kMaxHullVertices>& 
 struct PairSetup {
   const RobotShape* sa = nullptr;
   const RobotShape* sb = nullptr;
+  const Chain* ca = nullptr;  // in the proof's scratch
+  const Chain* cb = nullptr;
   std::array<int, kMaxDofs> slot{};
   int n = 0;
   Box root;
@@ -116,6 +118,8 @@ bool set_up(const RobotModel& robot, int a, int b, int max_dofs, ProofScratch& s
   p.sb = &robot.shapes[static_cast<std::size_t>(b)];
   const int top = common_ancestor(robot, p.sa->frame, p.sb->frame);
   if (!chain_below(robot, p.sa->frame, top, scratch.ca) || !chain_below(robot, p.sb->frame, top, scratch.cb)) return false;
+  p.ca = &scratch.ca;
+  p.cb = &scratch.cb;
   p.slot.fill(-1);
   p.n = 0;
   for (const Chain* c : {&scratch.ca, &scratch.cb}) {
@@ -195,20 +199,16 @@ bool capsules_may_meet(const RobotModel& robot, int a, int b, double pad, int ma
   ProofScratch& scratch = *new (g_scratch_bytes) ProofScratch();
   PairSetup p;
   if (!set_up(robot, a, b, kMaxDofs, scratch, p)) return true;
-  const RobotShape& sa = *p.sa;
-  const RobotShape& sb = *p.sb;
-  const Chain& ca = scratch.ca;
-  const Chain& cb = scratch.cb;
-  const double reach = sa.bound_radius + sb.bound_radius + pad + kCullDistanceSlack;
+  const double reach = p.sa->bound_radius + p.sb->bound_radius + pad + kCullDistanceSlack;
   auto meet_at = [&](const std::array<double, kMaxDofs>& q) {
-    const Pose pa = chain_pose_at(ca, q, p.slot), pb = chain_pose_at(cb, q, p.slot);
-    return segment_segment_distance_sq(pa.apply(sa.bound_p0), pa.apply(sa.bound_p1), pb.apply(sb.bound_p0),
-                                       pb.apply(sb.bound_p1)) <= reach * reach;
+    const Pose pa = chain_pose_at(*p.ca, q, p.slot), pb = chain_pose_at(*p.cb, q, p.slot);
+    return segment_segment_distance_sq(pa.apply(p.sa->bound_p0), pa.apply(p.sa->bound_p1), pb.apply(p.sb->bound_p0),
+                                       pb.apply(p.sb->bound_p1)) <= reach * reach;
   };
   auto decide = [&](const Box& box, const std::array<double, kMaxDofs>& mid) {
     Iv ba[3], bb[3];
-    segment_box(chain_pose(ca, box, p.slot), sa.bound_p0, sa.bound_p1, ba);
-    segment_box(chain_pose(cb, box, p.slot), sb.bound_p0, sb.bound_p1, bb);
+    segment_box(chain_pose(*p.ca, box, p.slot), p.sa->bound_p0, p.sa->bound_p1, ba);
+    segment_box(chain_pose(*p.cb, box, p.slot), p.sb->bound_p0, p.sb->bound_p1, bb);
     double gap_sq = 0.0;
     for (int i = 0; i < 3; ++i) {
       double g = bb[i].lo - ba[i].hi;
@@ -227,21 +227,17 @@ bool shapes_may_meet(const RobotModel& robot, int a, int b, double pad, int max_
   ProofScratch& scratch = *new (g_scratch_bytes) ProofScratch();
   PairSetup p;
   if (!set_up(robot, a, b, max_dofs, scratch, p)) return true;
-  const RobotShape& sa = *p.sa;
-  const RobotShape& sb = *p.sb;
-  const Chain& ca = scratch.ca;
-  const Chain& cb = scratch.cb;
   int na = 0, nb = 0;
   double ra = 0.0, rb = 0.0;
-  if (!core_points(sa.shape, scratch.core_a, na, ra) || !core_points(sb.shape, scratch.core_b, nb, rb)) return true;
+  if (!core_points(p.sa->shape, scratch.core_a, na, ra) || !core_points(p.sb->shape, scratch.core_b, nb, rb)) return true;
   // What the proof must leave between the inflated shapes: the narrow
   // phase's band (it answers "apart" beyond 1e-7 of the reach) with room,
   // and the distance slack against the interval rounding.
-  const double reach = bounding_sphere(sa.shape).radius + bounding_sphere(sb.shape).radius + pad;
+  const double reach = bounding_sphere(p.sa->shape).radius + bounding_sphere(p.sb->shape).radius + pad;
   const double need = 1e-6 * reach + kCullDistanceSlack;
   auto placed_at = [&](const std::array<double, kMaxDofs>& q, PlacedShape& pa, PlacedShape& pb) {
-    pa = PlacedShape{&sa.shape, chain_pose_at(ca, q, p.slot) * sa.shape.local, pad};
-    pb = PlacedShape{&sb.shape, chain_pose_at(cb, q, p.slot) * sb.shape.local, 0.0};
+    pa = PlacedShape{&p.sa->shape, chain_pose_at(*p.ca, q, p.slot) * p.sa->shape.local, pad};
+    pb = PlacedShape{&p.sb->shape, chain_pose_at(*p.cb, q, p.slot) * p.sb->shape.local, 0.0};
   };
   auto meet_at = [&](const std::array<double, kMaxDofs>& q) {
     PlacedShape pa, pb;
@@ -257,13 +253,13 @@ bool shapes_may_meet(const RobotModel& robot, int a, int b, double pad, int max_
     Vec3 axis = Vec3::Zero();
     if (shapes_intersect(pa, pb, CcdSettings{}, nullptr, &axis)) return BoxVerdict::Meets;
     if (!(axis.squaredNorm() > 0.0)) {
-      axis = pb.pose.apply(bounding_sphere(sb.shape).center) - pa.pose.apply(bounding_sphere(sa.shape).center);
+      axis = pb.pose.apply(bounding_sphere(p.sb->shape).center) - pa.pose.apply(bounding_sphere(p.sa->shape).center);
     }
     const double norm = axis.norm();
     if (!(norm > 0.0) || !std::isfinite(norm)) return BoxVerdict::Split;
     const Vec3 u = axis / norm;
-    const double ha = support_bound(chain_pose(ca, box, p.slot), scratch.core_a, na, u) + ra + pad;
-    const double hb = support_bound(chain_pose(cb, box, p.slot), scratch.core_b, nb, -u) + rb;
+    const double ha = support_bound(chain_pose(*p.ca, box, p.slot), scratch.core_a, na, u) + ra + pad;
+    const double hb = support_bound(chain_pose(*p.cb, box, p.slot), scratch.core_b, nb, -u) + rb;
     return -(ha + hb) > need ? BoxVerdict::Apart : BoxVerdict::Split;
   };
   return branch_and_bound(p, a, b, max_boxes, scratch.stack, meet_at, decide);
