@@ -187,8 +187,8 @@ TEST_CASE("plan pins: the full-space RRT-Connect plans every committed scene as 
 // seed whatever the sweep count; skipped unless asked for by name with
 // --no-skip (tools/dev/pin_plans.sh).
 TEST_CASE("plan pins: write the pins" * doctest::skip()) {
-#if !defined(__x86_64__)
-  FAIL("plan pins are x86-64's: write them on an x86-64 machine");
+#if !defined(__x86_64__) || defined(__AVX__)
+  FAIL("plan pins are the portable x86-64 build's: write them with a default (SSE2) x86-64 build");
 #else
   const char* out_path = std::getenv("HANDPLAN_WRITE_PLAN_PINS");
   REQUIRE_MESSAGE(out_path != nullptr, "set HANDPLAN_WRITE_PLAN_PINS to the file to write");
