@@ -31,8 +31,11 @@ void segment_box(const IvPose& p, const Vec3& p0, const Vec3& p1, Iv out[3]) noe
 // The proofs' working set (two frame chains, the branch-and-bound stack and
 // two shapes' core points, ~41 KB at the host's capacities) lives in static
 // storage, not on the stack, so that the init-time frame stays small on a
-// microcontroller; raw bytes, constructed afresh by each proof (no static
-// constructor, nothing in .data). The proofs are therefore not reentrant:
+// microcontroller; raw bytes, constructed by the first proof (no static
+// constructor, nothing in .data) and reused after: each proof writes every
+// entry it reads (the chains up to their counts, the stack below its depth,
+// the core points up to their counts), so the ~41 KB are zeroed once, not
+// once per pair. The proofs are therefore not reentrant:
 // robots are initialized from one thread (docs/FIRMWARE.md, "Thread model").
 constexpr int kStack = 64;
 struct ProofScratch {
@@ -42,6 +45,15 @@ struct ProofScratch {
   std::array<Vec3, kMaxHullVertices> core_a{}, core_b{};
 };
 alignas(ProofScratch) unsigned char g_scratch_bytes[sizeof(ProofScratch)];
+bool g_scratch_built = false;
+
+ProofScratch& proof_scratch() noexcept {
+  if (!g_scratch_built) {
+    new (g_scratch_bytes) ProofScratch();
+    g_scratch_built = true;
+  }
+  return *std::launder(reinterpret_cast<ProofScratch*>(g_scratch_bytes));
+}
 
 // A shape's core as points in its frame (shape.local applied) plus a radius:
 // the shape is the points' hull grown by the radius. Convex hulls, boxes,
@@ -196,7 +208,7 @@ bool branch_and_bound(const PairSetup& p, int a, int b, int max_boxes, std::arra
 }  // namespace
 
 bool capsules_may_meet(const RobotModel& robot, int a, int b, double pad, int max_boxes) noexcept {
-  ProofScratch& scratch = *new (g_scratch_bytes) ProofScratch();
+  ProofScratch& scratch = proof_scratch();
   PairSetup p;
   if (!set_up(robot, a, b, kMaxDofs, scratch, p)) return true;
   const double reach = p.sa->bound_radius + p.sb->bound_radius + pad + kCullDistanceSlack;
@@ -224,7 +236,7 @@ bool capsules_may_meet(const RobotModel& robot, int a, int b, double pad, int ma
 }
 
 bool shapes_may_meet(const RobotModel& robot, int a, int b, double pad, int max_dofs, int max_boxes) noexcept {
-  ProofScratch& scratch = *new (g_scratch_bytes) ProofScratch();
+  ProofScratch& scratch = proof_scratch();
   PairSetup p;
   if (!set_up(robot, a, b, max_dofs, scratch, p)) return true;
   int na = 0, nb = 0;
