@@ -193,10 +193,32 @@ Status CollisionWorld::bind_batch() noexcept {
     batch_p0_[i] = post.apply(rs.bound_p0);
     batch_p1_[i] = post.apply(rs.bound_p1);
   }
-  subtree_shapes_.fill(false);
+  // The cull frames: a frame with shapes at or below it that is a root or
+  // the head of a branch (a child of a frame with two or more such
+  // children). Testing the frames inside a chain as well, or the branch
+  // points, costs more than it culls (docs/PERFORMANCE.md).
+  std::array<bool, kMaxFrames> has_shapes{};
   for (int a = 0; a < robot_->shape_count; ++a) {
     for (int f = robot_->shapes[static_cast<std::size_t>(a)].frame; f >= 0; f = robot_->frames[static_cast<std::size_t>(f)].parent) {
-      subtree_shapes_[static_cast<std::size_t>(f)] = true;
+      has_shapes[static_cast<std::size_t>(f)] = true;
+    }
+  }
+  std::array<int, kMaxFrames> branches{};
+  for (int f = 0; f < robot_->frame_count; ++f) {
+    const int parent = robot_->frames[static_cast<std::size_t>(f)].parent;
+    if (parent >= 0 && has_shapes[static_cast<std::size_t>(f)]) ++branches[static_cast<std::size_t>(parent)];
+  }
+  cull_count_ = 0;
+  for (int f = 0; f < robot_->frame_count; ++f) {
+    const auto fi = static_cast<std::size_t>(f);
+    const int parent = robot_->frames[fi].parent;
+    const int above = parent < 0 ? -1 : cull_of_[static_cast<std::size_t>(parent)];
+    const bool cull = has_shapes[fi] && (parent < 0 || branches[static_cast<std::size_t>(parent)] >= 2);
+    if (cull) {
+      cull_parent_[static_cast<std::size_t>(cull_count_)] = static_cast<std::int8_t>(above);
+      cull_of_[fi] = static_cast<std::int8_t>(cull_count_++);
+    } else {
+      cull_of_[fi] = static_cast<std::int8_t>(above);
     }
   }
   return Status::Ok;
@@ -336,12 +358,11 @@ std::uint32_t CollisionWorld::narrow_lanes(int a, int b, bool scene, std::uint32
 }
 
 void CollisionWorld::near_obstacles(int lanes, std::uint32_t open) noexcept {
-  // Each frame's box over its subtree's capsules, children into parents
+  // Each cull frame's box over its subtree's capsules: every capsule into its
+  // nearest cull frame, then the cull frames into the ones above them
   // (children come after their parents).
-  const int frames = robot_->frame_count;
-  for (int f = 0; f < frames; ++f) {
-    if (!subtree_shapes_[static_cast<std::size_t>(f)]) continue;
-    BoxLanes& b = subtree_box_[static_cast<std::size_t>(f)];
+  for (int c = 0; c < cull_count_; ++c) {
+    BoxLanes& b = subtree_box_[static_cast<std::size_t>(c)];
     for (int g = 0; g < lanes; g += W) {
       const auto col = static_cast<std::size_t>(g);
       for (std::size_t k = 0; k < 3; ++k) {
@@ -352,7 +373,8 @@ void CollisionWorld::near_obstacles(int lanes, std::uint32_t open) noexcept {
   }
   for (int a = 0; a < robot_->shape_count; ++a) {
     const CapsuleLanes& cap = capsule_lanes_[static_cast<std::size_t>(a)];
-    BoxLanes& b = subtree_box_[static_cast<std::size_t>(robot_->shapes[static_cast<std::size_t>(a)].frame)];
+    const int c = cull_of_[static_cast<std::size_t>(robot_->shapes[static_cast<std::size_t>(a)].frame)];
+    BoxLanes& b = subtree_box_[static_cast<std::size_t>(c)];
     for (int g = 0; g < lanes; g += W) {
       const auto col = static_cast<std::size_t>(g);
       for (std::size_t k = 0; k < 3; ++k) {
@@ -361,33 +383,33 @@ void CollisionWorld::near_obstacles(int lanes, std::uint32_t open) noexcept {
       }
     }
   }
-  for (int f = frames - 1; f > 0; --f) {
-    const int parent = robot_->frames[static_cast<std::size_t>(f)].parent;
-    if (parent < 0 || !subtree_shapes_[static_cast<std::size_t>(f)]) continue;
-    const BoxLanes& c = subtree_box_[static_cast<std::size_t>(f)];
+  for (int c = cull_count_ - 1; c > 0; --c) {
+    const int parent = cull_parent_[static_cast<std::size_t>(c)];
+    if (parent < 0) continue;
+    const BoxLanes& from = subtree_box_[static_cast<std::size_t>(c)];
     BoxLanes& b = subtree_box_[static_cast<std::size_t>(parent)];
     for (int g = 0; g < lanes; g += W) {
       const auto col = static_cast<std::size_t>(g);
       for (std::size_t k = 0; k < 3; ++k) {
-        simd::store(&b.m[k][col], simd::min(ld(b.m[k], g), ld(c.m[k], g)));
-        simd::store(&b.m[3 + k][col], simd::max(ld(b.m[3 + k], g), ld(c.m[3 + k], g)));
+        simd::store(&b.m[k][col], simd::min(ld(b.m[k], g), ld(from.m[k], g)));
+        simd::store(&b.m[3 + k][col], simd::max(ld(b.m[3 + k], g), ld(from.m[3 + k], g)));
       }
     }
   }
-  // Top down, per obstacle: the lanes in which the frame's box comes within
-  // the padding (and a slack) of the obstacle's world box.
+  // Top down, per obstacle: the lanes in which the cull frame's box comes
+  // within the padding (and a slack) of the obstacle's world box.
   const double pad = robot_->scene_padding;
   near_any_.fill(0);
   for (int o = 0; o < scene_->count; ++o) {
     const auto io = static_cast<std::size_t>(o);
     const V3 wlo = splat3(world_lo_[io]), whi = splat3(world_hi_[io]);
     const Lanes gap = splat(pad + 1e-6 * (1.0 + obstacle_bounds_[io].radius));
-    for (int f = 0; f < frames; ++f) {
-      const int parent = robot_->frames[static_cast<std::size_t>(f)].parent;
+    for (int c = 0; c < cull_count_; ++c) {
+      const int parent = cull_parent_[static_cast<std::size_t>(c)];
       const std::uint32_t above = parent < 0 ? open : near_obstacle_[static_cast<std::size_t>(parent) * kMaxObstacles + io];
       std::uint32_t near = 0;
-      if (above != 0 && subtree_shapes_[static_cast<std::size_t>(f)]) {
-        const BoxLanes& b = subtree_box_[static_cast<std::size_t>(f)];
+      if (above != 0) {
+        const BoxLanes& b = subtree_box_[static_cast<std::size_t>(c)];
         for (int g = 0; g < lanes; g += W) {
           const std::uint32_t group = (above >> g) & simd::kAllLanes;
           if (group == 0) continue;
@@ -397,8 +419,8 @@ void CollisionWorld::near_obstacles(int lanes, std::uint32_t open) noexcept {
           near |= (~simd::bits(apart) & group) << g;
         }
       }
-      near_obstacle_[static_cast<std::size_t>(f) * kMaxObstacles + io] = near;
-      if (near != 0) near_any_[static_cast<std::size_t>(f)] |= std::uint64_t{1} << o;
+      near_obstacle_[static_cast<std::size_t>(c) * kMaxObstacles + io] = near;
+      if (near != 0) near_any_[static_cast<std::size_t>(c)] |= std::uint64_t{1} << o;
     }
   }
 }
@@ -410,11 +432,11 @@ bool CollisionWorld::scene_lanes(int lanes, std::uint32_t& open, BatchMode mode,
     const auto ia = static_cast<std::size_t>(a);
     const RobotShape& sa = robot_->shapes[ia];
     const CapsuleLanes& cap = capsule_lanes_[ia];
-    for (std::uint64_t obstacles = near_any_[static_cast<std::size_t>(sa.frame)]; obstacles != 0;
-         obstacles &= obstacles - 1) {
+    const auto cull = static_cast<std::size_t>(cull_of_[static_cast<std::size_t>(sa.frame)]);
+    for (std::uint64_t obstacles = near_any_[cull]; obstacles != 0; obstacles &= obstacles - 1) {
       const int o = __builtin_ctzll(obstacles);
       const auto io = static_cast<std::size_t>(o);
-      const std::uint32_t near = open & near_obstacle_[static_cast<std::size_t>(sa.frame) * kMaxObstacles + io];
+      const std::uint32_t near = open & near_obstacle_[cull * kMaxObstacles + io];
       if (near == 0) continue;
       const BoundingSphere& ob = obstacle_bounds_[io];
       const Pose& op = scene_->obstacles[io].shape.local;

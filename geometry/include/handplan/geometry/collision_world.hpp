@@ -223,11 +223,18 @@ class CollisionWorld {
   struct CapsuleLanes {
     alignas(32) std::array<LaneRow, 12> m{};  // rows: p0 xyz, p1 xyz, box lo xyz, box hi xyz
   };
-  // Per check and lane: each frame's world box over the bound capsules on it
-  // and below it (rows lo xyz, hi xyz), and the lanes in which that box may
-  // touch each obstacle (bit i: lane i). subtree_shapes_: a shape on the frame
-  // or below it.
-  std::array<bool, kMaxFrames> subtree_shapes_{};
+  // The frames whose subtree boxes cull the scene pairs (bind_batch): the
+  // roots and the heads of branches (a finger's first frame, say); a frame
+  // inside a chain mostly repeats its neighbour's test. cull_of_[f]: the
+  // nearest of them at or above frame f (an index into the lists below);
+  // cull_parent_[c]: the next one above c, -1 at the top. Parents precede
+  // children in these lists, as in the robot's frames.
+  int cull_count_ = 0;
+  std::array<std::int8_t, kMaxFrames> cull_of_{};
+  std::array<std::int8_t, kMaxFrames> cull_parent_{};
+  // Per check and lane: each cull frame's world box over the bound capsules
+  // on it and below it (rows lo xyz, hi xyz), and the lanes in which that box
+  // may touch each obstacle (bit i: lane i).
   struct BoxLanes {
     alignas(32) std::array<LaneRow, 6> m{};
   };
