@@ -330,45 +330,113 @@ bool CollisionWorld::arm_self_placed(Contact* contact, bool in_ranges) noexcept 
                                  : pairs_free(arm_pairs_.data(), arm_pair_count_, nullptr, contact);
 }
 
-bool CollisionWorld::scene_placed(Contact* contact) noexcept {
-  const double pad = robot_->scene_padding;
+// The obstacles near each cull frame's subtree (the batched check's culling,
+// collision_batch.cpp, for one configuration): the subtree's box over its
+// bound capsules within the padding and a slack of the obstacle's world box.
+void CollisionWorld::near_obstacles_placed() noexcept {
+  for (int c = 0; c < cull_count_; ++c) {
+    cull_lo_[static_cast<std::size_t>(c)] = Vec3::Constant(1e300);
+    cull_hi_[static_cast<std::size_t>(c)] = Vec3::Constant(-1e300);
+  }
   for (int a = 0; a < robot_->shape_count; ++a) {
     const auto ia = static_cast<std::size_t>(a);
-    const RobotShape& sa = robot_->shapes[ia];
-    for (int o = 0; o < scene_->count; ++o) {
+    const auto c = static_cast<std::size_t>(cull_of_[static_cast<std::size_t>(robot_->shapes[ia].frame)]);
+    cull_lo_[c] = cull_lo_[c].cwiseMin(box_lo_[ia]);
+    cull_hi_[c] = cull_hi_[c].cwiseMax(box_hi_[ia]);
+  }
+  for (int c = cull_count_ - 1; c > 0; --c) {
+    const int parent = cull_parent_[static_cast<std::size_t>(c)];
+    if (parent < 0) continue;
+    const auto pc = static_cast<std::size_t>(parent), cc = static_cast<std::size_t>(c);
+    cull_lo_[pc] = cull_lo_[pc].cwiseMin(cull_lo_[cc]);
+    cull_hi_[pc] = cull_hi_[pc].cwiseMax(cull_hi_[cc]);
+  }
+  const double pad = robot_->scene_padding;
+  const std::uint64_t every = scene_->count >= 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << scene_->count) - 1;
+  for (int c = 0; c < cull_count_; ++c) {
+    const auto cc = static_cast<std::size_t>(c);
+    const int parent = cull_parent_[cc];
+    std::uint64_t near = 0;
+    for (std::uint64_t above = parent < 0 ? every : cull_near_[static_cast<std::size_t>(parent)]; above != 0;
+         above &= above - 1) {
+      const int o = __builtin_ctzll(above);
       const auto io = static_cast<std::size_t>(o);
-      const BoundingSphere& ob = obstacle_bounds_[io];
-      // Fast path: world boxes apart by the padding plus a slack far above
-      // the narrow phase's band (1e-7 of the pair's reach).
-      if (fast_paths && boxes_apart(box_lo_[ia], box_hi_[ia], world_lo_[io], world_hi_[io],
-                                    pad + 1e-6 * (1.0 + capsule_reach_[ia] + ob.radius))) {
-        ++stats.bound_rejects;
-        continue;
+      if (!boxes_apart(cull_lo_[cc], cull_hi_[cc], world_lo_[io], world_hi_[io],
+                       pad + 1e-6 * (1.0 + obstacle_bounds_[io].radius))) {
+        near |= std::uint64_t{1} << o;
       }
-      const Obstacle& obstacle = scene_->obstacles[static_cast<std::size_t>(o)];
-      {
-        // The bound capsule's box in the obstacle's frame against the obstacle's
-        // box, before the sphere test below: on the paper's scenes it rejects
-        // most pairs the world boxes leave (a bar across the world axes), the
-        // sphere test almost none of them.
-        const Pose& op = obstacle.shape.local;
-        const Vec3 a0 = op.R.transpose() * (bound_w0_[ia] - op.t) - obstacle_box_center_[static_cast<std::size_t>(o)];
-        const Vec3 a1 = op.R.transpose() * (bound_w1_[ia] - op.t) - obstacle_box_center_[static_cast<std::size_t>(o)];
-        const Vec3 grow = Vec3::Constant(sa.bound_radius + pad) + obstacle_box_half_[static_cast<std::size_t>(o)];
-        if ((a0.cwiseMin(a1).array() > grow.array()).any() || (a0.cwiseMax(a1).array() < -grow.array()).any()) {
-          ++stats.bound_rejects;
-          continue;
+    }
+    cull_near_[cc] = near;
+  }
+}
+
+// The one-configuration check culls by subtrees from this many obstacles on:
+// with fewer, the subtree boxes cost more than the pairs they skip (sah_arm3,
+// callgrind per free check: +2 % with 3 obstacles, -9.5 % with 8, -21 % with 32).
+constexpr int kCullMinObstacles = 4;
+
+// Does the robot's shape a touch obstacle o? The bounds first, then the narrow phase.
+__attribute__((always_inline)) inline bool CollisionWorld::scene_pair_touches(int a, int o) noexcept {
+  const double pad = robot_->scene_padding;
+  const auto ia = static_cast<std::size_t>(a);
+  const auto io = static_cast<std::size_t>(o);
+  const RobotShape& sa = robot_->shapes[ia];
+  const BoundingSphere& ob = obstacle_bounds_[io];
+  // Fast path: world boxes apart by the padding plus a slack far above
+  // the narrow phase's band (1e-7 of the pair's reach).
+  if (fast_paths && boxes_apart(box_lo_[ia], box_hi_[ia], world_lo_[io], world_hi_[io],
+                                pad + 1e-6 * (1.0 + capsule_reach_[ia] + ob.radius))) {
+    ++stats.bound_rejects;
+    return false;
+  }
+  const Obstacle& obstacle = scene_->obstacles[io];
+  {
+    // The bound capsule's box in the obstacle's frame against the obstacle's
+    // box, before the sphere test below: on the paper's scenes it rejects
+    // most pairs the world boxes leave (a bar across the world axes), the
+    // sphere test almost none of them.
+    const Pose& op = obstacle.shape.local;
+    const Vec3 a0 = op.R.transpose() * (bound_w0_[ia] - op.t) - obstacle_box_center_[io];
+    const Vec3 a1 = op.R.transpose() * (bound_w1_[ia] - op.t) - obstacle_box_center_[io];
+    const Vec3 grow = Vec3::Constant(sa.bound_radius + pad) + obstacle_box_half_[io];
+    if ((a0.cwiseMin(a1).array() > grow.array()).any() || (a0.cwiseMax(a1).array() < -grow.array()).any()) {
+      ++stats.bound_rejects;
+      return false;
+    }
+  }
+  const double reach = sa.bound_radius + pad + ob.radius;
+  if (point_segment_distance_sq(ob.center, bound_w0_[ia], bound_w1_[ia]) > reach * reach) {
+    ++stats.bound_rejects;
+    return false;
+  }
+  const PlacedShape pa{&sa.shape, shape_world_[ia], pad};
+  const PlacedShape pb{&obstacle.shape, obstacle.shape.local, 0.0};
+  return narrow_intersect(pa, shape_world_[ia].apply(robot_bounds_[ia].center), pb, ob.center,
+                          &scene_hints_[ia * kMaxObstacles + io]);
+}
+
+bool CollisionWorld::scene_placed(Contact* contact) noexcept {
+  if (!fast_paths || scene_->count < kCullMinObstacles) {
+    for (int a = 0; a < robot_->shape_count; ++a) {
+      for (int o = 0; o < scene_->count; ++o) {
+        if (scene_pair_touches(a, o)) {
+          if (contact != nullptr) *contact = Contact{ContactKind::Scene, a, o};
+          return false;
         }
       }
-      const double reach = sa.bound_radius + pad + ob.radius;
-      if (point_segment_distance_sq(ob.center, bound_w0_[ia], bound_w1_[ia]) > reach * reach) {
-        ++stats.bound_rejects;
-        continue;
-      }
-      const PlacedShape pa{&sa.shape, shape_world_[ia], pad};
-      const PlacedShape pb{&obstacle.shape, obstacle.shape.local, 0.0};
-      if (narrow_intersect(pa, shape_world_[ia].apply(robot_bounds_[ia].center), pb, ob.center,
-                           &scene_hints_[ia * kMaxObstacles + static_cast<std::size_t>(o)])) {
+    }
+    return true;
+  }
+  // The obstacles far from a shape's subtree are skipped; the rest in order.
+  near_obstacles_placed();
+  const std::uint64_t every = scene_->count >= 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << scene_->count) - 1;
+  for (int a = 0; a < robot_->shape_count; ++a) {
+    const auto frame = static_cast<std::size_t>(robot_->shapes[static_cast<std::size_t>(a)].frame);
+    const std::uint64_t near = cull_near_[static_cast<std::size_t>(cull_of_[frame])];
+    stats.bound_rejects += static_cast<std::uint64_t>(__builtin_popcountll(every & ~near));
+    for (std::uint64_t obstacles = near; obstacles != 0; obstacles &= obstacles - 1) {
+      const int o = __builtin_ctzll(obstacles);
+      if (scene_pair_touches(a, o)) {
         if (contact != nullptr) *contact = Contact{ContactKind::Scene, a, o};
         return false;
       }

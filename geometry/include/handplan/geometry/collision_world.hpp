@@ -173,6 +173,8 @@ class CollisionWorld {
                   std::uint32_t& open, BatchMode mode, BatchResult& out) noexcept;
   bool hand_self_placed(Contact* contact, bool in_ranges) noexcept;
   bool arm_self_placed(Contact* contact, bool in_ranges) noexcept;
+  void near_obstacles_placed() noexcept;
+  bool scene_pair_touches(int a, int o) noexcept;
   bool scene_placed(Contact* contact) noexcept;
 
   const RobotModel* robot_ = nullptr;
@@ -232,6 +234,10 @@ class CollisionWorld {
   int cull_count_ = 0;
   std::array<std::int8_t, kMaxFrames> cull_of_{};
   std::array<std::int8_t, kMaxFrames> cull_parent_{};
+  // The one-configuration check's: each cull frame's world box and the
+  // obstacles near it (bit o: obstacle o).
+  std::array<Vec3, kMaxFrames> cull_lo_{}, cull_hi_{};
+  std::array<std::uint64_t, kMaxFrames> cull_near_{};
   // Per check and lane: each cull frame's world box over the bound capsules
   // on it and below it (rows lo xyz, hi xyz), and the lanes in which that box
   // may touch each obstacle (bit i: lane i).
