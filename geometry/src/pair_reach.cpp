@@ -45,14 +45,11 @@ struct ProofScratch {
   std::array<Vec3, kMaxHullVertices> core_a{}, core_b{};
 };
 alignas(ProofScratch) unsigned char g_scratch_bytes[sizeof(ProofScratch)];
-bool g_scratch_built = false;
+ProofScratch* g_scratch = nullptr;  // set by the first proof
 
 ProofScratch& proof_scratch() noexcept {
-  if (!g_scratch_built) {
-    new (g_scratch_bytes) ProofScratch();
-    g_scratch_built = true;
-  }
-  return *std::launder(reinterpret_cast<ProofScratch*>(g_scratch_bytes));
+  if (g_scratch == nullptr) g_scratch = new (g_scratch_bytes) ProofScratch();
+  return *g_scratch;
 }
 
 // A shape's core as points in its frame (shape.local applied) plus a radius:
