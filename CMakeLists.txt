@@ -48,12 +48,12 @@ endif()
 option(HANDPLAN_BUILD_DEV_TOOLS "Build the fitting, scene-making and survey programs" ${_hp_dev_default})
 # The host's vector ISA for the batched checker (geometry/simd.hpp): empty,
 # the target's baseline (SSE2 on x86-64, NEON on aarch64: portable binaries),
-# or avx2 (4 lanes; -mavx2 without -mfma, so no fused multiply-add changes a
-# result). `handplan --version` prints the choice.
-set(HANDPLAN_HOST_ISA "" CACHE STRING "Vector ISA of the host build: empty (portable) or avx2")
-set_property(CACHE HANDPLAN_HOST_ISA PROPERTY STRINGS "" avx2)
-if(NOT HANDPLAN_HOST_ISA STREQUAL "" AND NOT HANDPLAN_HOST_ISA STREQUAL "avx2")
-  message(FATAL_ERROR "HANDPLAN_HOST_ISA must be empty or avx2, not '${HANDPLAN_HOST_ISA}'")
+# avx2 (4 lanes) or avx512 (8 lanes, AVX-512F); both without -mfma, so no
+# fused multiply-add changes a result. `handplan --version` prints the choice.
+set(HANDPLAN_HOST_ISA "" CACHE STRING "Vector ISA of the host build: empty (portable), avx2 or avx512")
+set_property(CACHE HANDPLAN_HOST_ISA PROPERTY STRINGS "" avx2 avx512)
+if(NOT HANDPLAN_HOST_ISA STREQUAL "" AND NOT HANDPLAN_HOST_ISA STREQUAL "avx2" AND NOT HANDPLAN_HOST_ISA STREQUAL "avx512")
+  message(FATAL_ERROR "HANDPLAN_HOST_ISA must be empty, avx2 or avx512, not '${HANDPLAN_HOST_ISA}'")
 endif()
 set(HANDPLAN_SHARED_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared" CACHE PATH
     "Read-only reference data (paper, Kautham meshes); tests that need it skip without it")

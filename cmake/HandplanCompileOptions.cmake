@@ -4,6 +4,18 @@
 add_compile_options(-ffp-contract=off)
 if(HANDPLAN_HOST_ISA STREQUAL "avx2")
   add_compile_options(-mavx2)
+elseif(HANDPLAN_HOST_ISA STREQUAL "avx512")
+  # Eigen refuses AVX-512 without FMA and then fuses in its own packet
+  # products; simd.hpp's lanes never fuse, and -ffp-contract=off keeps the
+  # compiler from fusing anything else.
+  # GCC 12 warns falsely here: -W(maybe-)uninitialized on avx512fintrin.h's
+  # own _mm512_undefined_pd (GCC bug 105593), and -Warray-bounds on Eigen's
+  # 8-double packet loads of fixed-capacity vectors, which run only when the
+  # size allows. The other builds keep the three warnings.
+  add_compile_options(-mavx512f -mfma)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+    add_compile_options(-Wno-maybe-uninitialized -Wno-uninitialized -Wno-array-bounds)
+  endif()
 endif()
 
 if(HANDPLAN_SANITIZE)

@@ -19,7 +19,7 @@
 #   HANDPLAN_SANITIZE_ALL=1      step 2 builds and runs every suite, not only the core's
 #   HANDPLAN_SKIP_CROSS=1        without step 3
 #   HANDPLAN_CROSS_STEPS="install armhf firmware"   only those cross steps
-#   HANDPLAN_ASAN_ISA=auto|avx2|portable  step 2's vector lanes (auto: AVX2 when the CPU has it)
+#   HANDPLAN_ASAN_ISA=auto|avx512|avx2|portable  step 2's vector lanes (auto: the widest the CPU has)
 #   HANDPLAN_ASAN_SWEEP_COUNT (default 10), HANDPLAN_CROSS_SWEEP_COUNT (default 3): the reduced sweeps
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
@@ -59,13 +59,19 @@ if [ "${HANDPLAN_SKIP_SANITIZE:-0}" != "1" ]; then
   if [ "${HANDPLAN_SKIP_FUZZ:-0}" != "1" ]; then asan_targets+=("${fuzz_targets[@]}"); fi
   asan_labels='geometry|planner|sil|c_api'
   if [ "${HANDPLAN_SANITIZE_ALL:-0}" = "1" ]; then asan_targets=(); asan_labels='.'; fi
-  # On a CPU with AVX2 this build takes the AVX lanes (HANDPLAN_HOST_ISA=avx2),
-  # so that the sanitizers and the verdict sweeps cover the 4-wide path too
-  # and its build stays compiled; the release build keeps the portable SSE2
-  # lanes, which the plan pins hold for.
+  # This build takes the widest lanes the CPU has (HANDPLAN_HOST_ISA=avx512
+  # with AVX-512F, else avx2 with AVX2), so that the sanitizers and the
+  # verdict sweeps cover a wide path too and its build stays compiled; the
+  # release build keeps the portable SSE2 lanes, which the plan pins hold for.
   asan_isa=""
-  if [ "${HANDPLAN_ASAN_ISA:-auto}" = "auto" ] && grep -qw avx2 /proc/cpuinfo 2>/dev/null; then asan_isa=avx2; fi
-  if [ "${HANDPLAN_ASAN_ISA:-auto}" = "avx2" ]; then asan_isa=avx2; fi
+  case "${HANDPLAN_ASAN_ISA:-auto}" in
+    auto)
+      if grep -qw avx512f /proc/cpuinfo 2>/dev/null; then asan_isa=avx512
+      elif grep -qw avx2 /proc/cpuinfo 2>/dev/null; then asan_isa=avx2; fi ;;
+    avx512|avx2) asan_isa=$HANDPLAN_ASAN_ISA ;;
+    portable) ;;
+    *) echo "run_tests: HANDPLAN_ASAN_ISA must be auto, avx512, avx2 or portable, not '$HANDPLAN_ASAN_ISA'" >&2; exit 2 ;;
+  esac
   echo "sanitizer build's vector ISA: ${asan_isa:-portable (SSE2)}"
   cmake -S . -B build-asan -G Ninja -DHANDPLAN_WERROR=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo \
     -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ \

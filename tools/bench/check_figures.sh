@@ -6,14 +6,17 @@
 # free and colliding, on three scenes; every ratio is against the reference
 # single check of the same build in the same run. With INSTRUCTIONS=1 (and
 # valgrind installed) also callgrind's instructions per evaluated
-# configuration, which the machine's load does not move.
-#   tools/bench/check_figures.sh [BUILD_DIR...]   (default: build, and build-avx if it exists)
+# configuration, which the machine's load does not move (not for an avx512
+# build: valgrind does not run AVX-512 code).
+#   tools/bench/check_figures.sh [BUILD_DIR...]
+#   (default: build, and build-avx and build-avx512 where they exist)
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 builds=("$@")
 if [ ${#builds[@]} -eq 0 ]; then
   builds=(build)
   [ -x build-avx/tools/bench_check ] && builds+=(build-avx)
+  [ -x build-avx512/tools/bench_check ] && builds+=(build-avx512)
 fi
 out=docs/figures
 tmp=$(mktemp -d)
@@ -27,7 +30,9 @@ for b in "${builds[@]}"; do
   echo "check_figures: $b ($isa)" >&2
   "$bin" --benchmark_repetitions=5 --benchmark_report_aggregates_only=true --benchmark_format=json \
     >"$tmp/$isa.json"
-  if [ "${INSTRUCTIONS:-0}" = "1" ]; then
+  if [ "${INSTRUCTIONS:-0}" = "1" ] && [ "$isa" = avx512 ]; then
+    echo "check_figures: no instruction counts for $b (valgrind does not run AVX-512)" >&2
+  elif [ "${INSTRUCTIONS:-0}" = "1" ]; then
     for f in single/ref single/batched raked; do
       for scene in iros09-scenario1 clutter-32-seed5; do
         for kind in free colliding; do

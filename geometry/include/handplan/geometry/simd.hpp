@@ -1,7 +1,7 @@
 // A few lanes of doubles at a time: the one SIMD layer of the core.
 //
-// `Lanes` holds kWidth doubles: 4 with AVX (AVX2 builds: HANDPLAN_HOST_ISA),
-// 2 with SSE2 (every x86-64) and NEON (aarch64), 1 elsewhere (armhf, the
+// `Lanes` holds kWidth doubles: 8 with AVX-512 (HANDPLAN_HOST_ISA=avx512),
+// 4 with AVX (HANDPLAN_HOST_ISA=avx2), 2 with SSE2 (every x86-64) and NEON (aarch64), 1 elsewhere (armhf, the
 // Cortex-M7: plain doubles). Every operation is one IEEE-754 operation per
 // lane (add, sub, mul, div, sqrt, compare, min, max, select), with no fused
 // multiply-add, so a computation written with these gives the same bits in
@@ -13,7 +13,10 @@
 #include <cmath>
 #include <cstdint>
 
-#if defined(__AVX__)
+#if defined(__AVX512F__)
+#include <immintrin.h>
+#define HANDPLAN_SIMD_AVX512 1
+#elif defined(__AVX__)
 #include <immintrin.h>
 #define HANDPLAN_SIMD_AVX 1
 #elif defined(__SSE2__)
@@ -26,7 +29,37 @@
 
 namespace handplan::simd {
 
-#if defined(HANDPLAN_SIMD_AVX)
+#if defined(HANDPLAN_SIMD_AVX512)
+inline constexpr int kWidth = 8;
+inline constexpr const char* kIsaName = "avx512";
+struct Lanes {
+  __m512d v;
+};
+// A compare's result is a mask register: bit i is lane i.
+struct Mask {
+  __mmask8 v;
+};
+inline Lanes splat(double x) noexcept { return {_mm512_set1_pd(x)}; }
+inline Lanes load(const double* p) noexcept { return {_mm512_loadu_pd(p)}; }
+inline void store(double* p, Lanes a) noexcept { _mm512_storeu_pd(p, a.v); }
+inline Lanes operator+(Lanes a, Lanes b) noexcept { return {_mm512_add_pd(a.v, b.v)}; }
+inline Lanes operator-(Lanes a, Lanes b) noexcept { return {_mm512_sub_pd(a.v, b.v)}; }
+inline Lanes operator*(Lanes a, Lanes b) noexcept { return {_mm512_mul_pd(a.v, b.v)}; }
+inline Lanes operator/(Lanes a, Lanes b) noexcept { return {_mm512_div_pd(a.v, b.v)}; }
+inline Lanes sqrt(Lanes a) noexcept { return {_mm512_sqrt_pd(a.v)}; }
+inline Lanes min(Lanes a, Lanes b) noexcept { return {_mm512_min_pd(a.v, b.v)}; }
+inline Lanes max(Lanes a, Lanes b) noexcept { return {_mm512_max_pd(a.v, b.v)}; }
+inline Mask operator<(Lanes a, Lanes b) noexcept { return {_mm512_cmp_pd_mask(a.v, b.v, _CMP_LT_OQ)}; }
+inline Mask operator<=(Lanes a, Lanes b) noexcept { return {_mm512_cmp_pd_mask(a.v, b.v, _CMP_LE_OQ)}; }
+inline Mask operator>(Lanes a, Lanes b) noexcept { return {_mm512_cmp_pd_mask(a.v, b.v, _CMP_GT_OQ)}; }
+inline Mask operator>=(Lanes a, Lanes b) noexcept { return {_mm512_cmp_pd_mask(a.v, b.v, _CMP_GE_OQ)}; }
+inline Mask operator==(Lanes a, Lanes b) noexcept { return {_mm512_cmp_pd_mask(a.v, b.v, _CMP_EQ_OQ)}; }
+inline Mask operator&(Mask a, Mask b) noexcept { return {static_cast<__mmask8>(a.v & b.v)}; }
+inline Mask operator|(Mask a, Mask b) noexcept { return {static_cast<__mmask8>(a.v | b.v)}; }
+inline Mask and_not(Mask a, Mask b) noexcept { return {static_cast<__mmask8>(a.v & ~b.v)}; }  // a & ~b
+inline unsigned bits(Mask m) noexcept { return static_cast<unsigned>(m.v); }
+inline Lanes select(Mask m, Lanes yes, Lanes no) noexcept { return {_mm512_mask_blend_pd(m.v, no.v, yes.v)}; }
+#elif defined(HANDPLAN_SIMD_AVX)
 inline constexpr int kWidth = 4;
 inline constexpr const char* kIsaName = "avx";
 struct Lanes {
