@@ -48,8 +48,10 @@ endif()
 option(HANDPLAN_BUILD_DEV_TOOLS "Build the fitting, scene-making and survey programs" ${_hp_dev_default})
 # The host's vector ISA for the batched checker (geometry/simd.hpp): empty,
 # the target's baseline (SSE2 on x86-64, NEON on aarch64: portable binaries),
-# avx2 (4 lanes) or avx512 (8 lanes, AVX-512F); both without -mfma, so no
-# fused multiply-add changes a result. `handplan --version` prints the choice.
+# avx2 (4 lanes, without -mfma) or avx512 (8 lanes, AVX-512F; with -mfma,
+# which Eigen demands there, cmake/HandplanCompileOptions.cmake). The lanes
+# never fuse a multiply-add in either, so the verdicts are the same bits.
+# `handplan --version` prints the choice.
 set(HANDPLAN_HOST_ISA "" CACHE STRING "Vector ISA of the host build: empty (portable), avx2 or avx512")
 set_property(CACHE HANDPLAN_HOST_ISA PROPERTY STRINGS "" avx2 avx512)
 if(NOT HANDPLAN_HOST_ISA STREQUAL "" AND NOT HANDPLAN_HOST_ISA STREQUAL "avx2" AND NOT HANDPLAN_HOST_ISA STREQUAL "avx512")

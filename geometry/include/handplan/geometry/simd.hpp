@@ -1,13 +1,13 @@
 // A few lanes of doubles at a time: the one SIMD layer of the core.
 //
-// `Lanes` holds kWidth doubles: 8 with AVX-512 (HANDPLAN_HOST_ISA=avx512),
-// 4 with AVX (HANDPLAN_HOST_ISA=avx2), 2 with SSE2 (every x86-64) and NEON (aarch64), 1 elsewhere (armhf, the
-// Cortex-M7: plain doubles). Every operation is one IEEE-754 operation per
-// lane (add, sub, mul, div, sqrt, compare, min, max, select), with no fused
-// multiply-add, so a computation written with these gives the same bits in
-// every lane and on every ISA: the batched checker's verdicts do not depend
-// on the width. min/max follow the x86 rule (the second operand when the
-// first compare is false, NaN included) on every target.
+// `Lanes` holds kWidth doubles: 8 with AVX-512 (HANDPLAN_HOST_ISA=avx512), 4
+// with AVX (HANDPLAN_HOST_ISA=avx2), 2 with SSE2 (every x86-64) and NEON
+// (aarch64), 1 elsewhere (armhf, the Cortex-M7: plain doubles). Every operation
+// is one IEEE-754 operation per lane (add, sub, mul, div, sqrt, compare, min,
+// max, select), with no fused multiply-add, so a computation written with these
+// gives the same bits in every lane and on every ISA: the batched checker's
+// verdicts do not depend on the width. min/max follow the x86 rule (the second
+// operand when the first compare is false, NaN included) on every target.
 #pragma once
 
 #include <cmath>
