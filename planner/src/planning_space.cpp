@@ -20,6 +20,35 @@ bool PlanningSpace::to_joints(const DofVector& x, DofVector& q) const noexcept {
   return inside;
 }
 
+static_assert(kBatchLanes <= 32, "to_joint_lanes keeps one bit per lane in 32 bits");
+
+int PlanningSpace::to_joint_lanes(const DofVector* xs, int n, JointBatch& batch) const noexcept {
+  const RobotModel& r = *robot_;
+  batch.count = n;
+  for (int i = 0; i < r.arm_dofs; ++i) {
+    const DofModel& dof = r.dofs[static_cast<std::size_t>(i)];
+    LaneRow& row = batch.q[static_cast<std::size_t>(i)];
+    for (int l = 0; l < n; ++l) row[static_cast<std::size_t>(l)] = denormalize(dof, xs[l][i]);
+  }
+  if (r.hand_dofs == 0) return -1;
+  // to_joints' arithmetic per lane: hand_from_glove, the range test with its
+  // slack, then denormalize.
+  std::uint32_t outside = 0;
+  const PmdModel& pmd = r.pmd;
+  for (int d = 0; d < kHandDofs; ++d) {
+    const auto i = static_cast<std::size_t>(d);
+    const int c = pmd.coordinate[i];
+    const DofModel& dof = r.dofs[static_cast<std::size_t>(r.arm_dofs + d)];
+    LaneRow& row = batch.q[static_cast<std::size_t>(r.arm_dofs + d)];
+    for (int l = 0; l < n; ++l) {
+      const double hand = pmd.offset[i] + (c >= 0 ? pmd.gain[i] * xs[l][r.arm_dofs + c] : 0.0);
+      if (!(hand >= -1e-12 && hand <= 1.0 + 1e-12)) outside |= 1u << l;
+      row[static_cast<std::size_t>(l)] = denormalize(dof, hand);
+    }
+  }
+  return outside == 0 ? -1 : __builtin_ctz(outside);
+}
+
 void PlanningSpace::hand_normalized(const DofVector& x, HandVector& hand) const noexcept {
   const int a = robot_->arm_dofs;
   const PmdVector glove = x.segment(a, robot_->pmd.dims);
@@ -171,15 +200,7 @@ BatchVerdict ConfigChecker::valid_batch(const DofVector* xs, int n) noexcept {
     v.evaluated += count;
     checks_ += count;
     // A configuration outside the hand's joint ranges is invalid without a collision check.
-    int out_of_range = -1;
-    batch_.count = count;
-    for (int l = 0; l < count; ++l) {
-      if (!space_.to_joints(xs[first + l], q_)) {
-        if (out_of_range < 0) out_of_range = l;
-        continue;
-      }
-      for (int d = 0; d < q_.size(); ++d) batch_.q[static_cast<std::size_t>(d)][static_cast<std::size_t>(l)] = q_[d];
-    }
+    const int out_of_range = space_.to_joint_lanes(xs + first, count, batch_);
     if (out_of_range >= 0) {
       world_.checks += static_cast<std::uint64_t>(count);
       v.first_invalid = first + out_of_range;

@@ -10,7 +10,9 @@
 // sanitizers: 34,000; 3 under the emulators: 10,200).
 #include <doctest/doctest.h>
 
+#include <array>
 #include <cmath>
+#include <cstring>
 #include <memory>
 #include <string>
 #include <vector>
@@ -206,6 +208,48 @@ void sweep(const char* name) {
 TEST_CASE("the batched check agrees with the reference on sah_arm3 (paper scenario 1)") { sweep("iros09-scenario1"); }
 TEST_CASE("the batched check agrees with the reference on sah_arm3 (clutter-32-seed5)") { sweep("clutter-32-seed5"); }
 TEST_CASE("the batched check agrees with the reference on sah_tx90 (tx90-scenario1)") { sweep("tx90-scenario1"); }
+
+// The batch's joint rows come from PlanningSpace::to_joint_lanes, which must
+// be to_joints lane by lane, bit for bit, with the first lane out of range.
+void joint_lanes_sweep(const char* name) {
+  const io::ScenarioFile s = scenario(name);
+  const PlanningSpace space(s.robot.get());
+  Rng rng(test::sweep_seed(1) + 23);
+  long lanes = 0, outside = 0;
+  for (int c = 0; c < test::sweep_count(500); ++c) {
+    const int n = 1 + static_cast<int>(rng.uniform() * kBatchLanes) % kBatchLanes;
+    std::array<DofVector, kBatchLanes> xs;
+    // Planning coordinates a hair beyond [0, 1]: the arm's ends, and hands on both sides of their ranges.
+    for (int l = 0; l < n; ++l) {
+      xs[static_cast<std::size_t>(l)] = test::random_config(rng, space.dims());
+      for (int i = 0; i < space.dims(); ++i) xs[static_cast<std::size_t>(l)][i] = 1.02 * xs[static_cast<std::size_t>(l)][i] - 0.01;
+    }
+    JointBatch batch;
+    const int first_out = space.to_joint_lanes(xs.data(), n, batch);
+    CHECK(batch.count == n);
+    int expected_out = -1;
+    for (int l = 0; l < n; ++l) {
+      DofVector q;
+      const bool inside = space.to_joints(xs[static_cast<std::size_t>(l)], q);
+      if (!inside && expected_out < 0) expected_out = l;
+      outside += inside ? 0 : 1;
+      ++lanes;
+      for (int d = 0; d < q.size(); ++d) {
+        const double lane = batch.q[static_cast<std::size_t>(d)][static_cast<std::size_t>(l)];
+        CHECK(std::memcmp(&lane, &q[d], sizeof lane) == 0);
+      }
+    }
+    CHECK(first_out == expected_out);
+  }
+  MESSAGE(std::string(name) << ": " << lanes << " lanes, " << outside << " with a hand outside its ranges");
+  CHECK(outside > 0);
+  CHECK(outside < lanes);
+}
+
+TEST_CASE("the batch's joint rows are to_joints' bits, lane by lane") {
+  joint_lanes_sweep("iros09-scenario1");
+  joint_lanes_sweep("tx90-scenario1");
+}
 
 TEST_CASE("the batched check stops at the first colliding lane and counts every lane it evaluated") {
   const io::ScenarioFile s = scenario("iros09-scenario1");

@@ -31,6 +31,11 @@ class PlanningSpace {
   // robot has them). Returns
   // false (q still filled) when a hand DOF leaves its joint range.
   bool to_joints(const DofVector& x, DofVector& q) const noexcept;
+  // to_joints for n (1 .. kBatchLanes) points at once, into lanes [0, n) of
+  // `batch` (its count set to n), the same bits per lane: the first lane
+  // whose hand leaves its joint range, or -1. One pass per DOF without the
+  // per-point vector copies (a raked edge's batch of eight).
+  int to_joint_lanes(const DofVector* xs, int n, JointBatch& batch) const noexcept;
   // The 13 hand DOF, normalized, for planning coordinates x.
   void hand_normalized(const DofVector& x, HandVector& hand) const noexcept;
   // Joint values -> planning coordinates. OutOfRange / NotInPmdMap (with the
