@@ -22,7 +22,7 @@ bool PlanningSpace::to_joints(const DofVector& x, DofVector& q) const noexcept {
 
 static_assert(kBatchLanes <= 32, "to_joint_lanes keeps one bit per lane in 32 bits");
 
-int PlanningSpace::to_joint_lanes(const DofVector* xs, int n, JointBatch& batch) const noexcept {
+std::uint32_t PlanningSpace::to_joint_lanes(const DofVector* xs, int n, JointBatch& batch) const noexcept {
   const RobotModel& r = *robot_;
   batch.count = n;
   for (int i = 0; i < r.arm_dofs; ++i) {
@@ -30,7 +30,7 @@ int PlanningSpace::to_joint_lanes(const DofVector* xs, int n, JointBatch& batch)
     LaneRow& row = batch.q[static_cast<std::size_t>(i)];
     for (int l = 0; l < n; ++l) row[static_cast<std::size_t>(l)] = denormalize(dof, xs[l][i]);
   }
-  if (r.hand_dofs == 0) return -1;
+  if (r.hand_dofs == 0) return 0u;
   // to_joints' arithmetic per lane: hand_from_glove, the range test with its
   // slack, then denormalize.
   std::uint32_t outside = 0;
@@ -46,7 +46,7 @@ int PlanningSpace::to_joint_lanes(const DofVector* xs, int n, JointBatch& batch)
       row[static_cast<std::size_t>(l)] = denormalize(dof, hand);
     }
   }
-  return outside == 0 ? -1 : __builtin_ctz(outside);
+  return outside;
 }
 
 void PlanningSpace::hand_normalized(const DofVector& x, HandVector& hand) const noexcept {
@@ -173,14 +173,62 @@ bool ConfigChecker::valid(const DofVector& x, Rejection* why, Contact* contact, 
   world_.forward(q_, poses_);
   ++world_.checks;
   const bool free = world_.poses_free(poses_, hand_self == HandSelfVerdict::Unknown, c, world_.within_ranges(q_));
-  if (!free) {
-    if (c->kind == ContactKind::Scene) return reject(Rejection::Scene);
-    const RobotModel& r = space_.robot();
-    const bool hand_pair = r.shapes[static_cast<std::size_t>(c->a)].hand && r.shapes[static_cast<std::size_t>(c->b)].hand;
-    return reject(hand_pair ? Rejection::HandSelf : Rejection::ArmSelf);
-  }
+  if (!free) return reject(rejection_of(*c));
   if (why != nullptr) *why = Rejection::None;
   return true;
+}
+
+Rejection ConfigChecker::rejection_of(const Contact& c) const noexcept {
+  if (c.kind == ContactKind::Scene) return Rejection::Scene;
+  const RobotModel& r = space_.robot();
+  const bool hand_pair = r.shapes[static_cast<std::size_t>(c.a)].hand && r.shapes[static_cast<std::size_t>(c.b)].hand;
+  return hand_pair ? Rejection::HandSelf : Rejection::ArmSelf;
+}
+
+void ConfigChecker::valid_lanes(const DofVector* xs, int n, LaneVerdicts& out) noexcept {
+  out = LaneVerdicts{};
+  if (n <= 0) return;
+  if (n > kBatchLanes) n = kBatchLanes;
+  if (kind_ == CheckerKind::Reference) {
+    for (int l = 0; l < n; ++l) {
+      const auto i = static_cast<std::size_t>(l);
+      if (valid(xs[l], &out.why[i], &out.contact[i])) out.valid |= 1u << l;
+    }
+    return;
+  }
+  checks_ += n;
+  // A hand outside its ranges is JointRange without a collision check (as in
+  // valid()); the other lanes move down into a batch of their own.
+  const std::uint32_t outside = space_.to_joint_lanes(xs, n, batch_);
+  std::array<int, kBatchLanes> lane_of{};
+  int k = 0;
+  for (int l = 0; l < n; ++l) {
+    const auto i = static_cast<std::size_t>(l);
+    if ((outside >> l) & 1u) {
+      out.why[i] = Rejection::JointRange;
+      continue;
+    }
+    if (k != l) {
+      for (int d = 0; d < space_.robot().dof_count; ++d) {
+        batch_.q[static_cast<std::size_t>(d)][static_cast<std::size_t>(k)] = batch_.q[static_cast<std::size_t>(d)][i];
+      }
+    }
+    lane_of[static_cast<std::size_t>(k++)] = l;
+  }
+  batch_.count = k;
+  if (k == 0) return;
+  BatchResult r;
+  world_.batch_free(batch_, BatchMode::EveryLane, 0u, r);
+  for (int j = 0; j < k; ++j) {
+    const int l = lane_of[static_cast<std::size_t>(j)];
+    const auto i = static_cast<std::size_t>(l);
+    if ((r.colliding >> j) & 1u) {
+      out.contact[i] = r.contact[static_cast<std::size_t>(j)];
+      out.why[i] = rejection_of(out.contact[i]);
+    } else {
+      out.valid |= 1u << l;
+    }
+  }
 }
 
 BatchVerdict ConfigChecker::valid_batch(const DofVector* xs, int n) noexcept {
@@ -200,8 +248,9 @@ BatchVerdict ConfigChecker::valid_batch(const DofVector* xs, int n) noexcept {
     v.evaluated += count;
     checks_ += count;
     // A configuration outside the hand's joint ranges is invalid without a collision check.
-    const int out_of_range = space_.to_joint_lanes(xs + first, count, batch_);
-    if (out_of_range >= 0) {
+    const std::uint32_t outside = space_.to_joint_lanes(xs + first, count, batch_);
+    if (outside != 0u) {
+      const int out_of_range = __builtin_ctz(outside);
       world_.checks += static_cast<std::uint64_t>(count);
       v.first_invalid = first + out_of_range;
       v.prefix_valid = false;

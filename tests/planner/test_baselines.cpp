@@ -367,6 +367,41 @@ TEST_CASE("PRM: the lazy edge order changes the checks, not the plans (seeded sw
   CHECK(checks_ctf <= checks_ebe);
 }
 
+TEST_CASE("PRM: samples drawn a batch at a time give the plans of one at a time (seeded sweep)") {
+  // docs/PLANNER.md: under the batched check the PRM draws and checks a batch
+  // of samples at once (SampleBatch) and sets the generator back after the
+  // last one it used; the reference check draws one at a time.
+  const auto scene = make_scene(SceneKind::Gap);
+  auto prm = make_planner<Prm>(*scene);
+  const int runs = test::sweep_count(10);
+  const std::uint64_t first_seed = test::sweep_seed(1);
+  int same = 0;
+  std::int64_t checks_batched = 0, checks_single = 0, rejected = 0;
+  for (int i = 0; i < runs; ++i) {
+    PlanRequest request = with_mode(request_for(SceneKind::Gap, first_seed + static_cast<std::uint64_t>(i)), EdgeMode::Lazy);
+    REQUIRE(request.params.checker == CheckerKind::Batched);
+    const auto batched = run(*prm, request);
+    check_solution(*scene, request, *batched);
+    request.params.checker = CheckerKind::Reference;
+    const auto single = run(*prm, request);
+    const DimensionReport& a = batched->per_dim[0];
+    const DimensionReport& b = single->per_dim[0];
+    bool equal = batched->solved && single->solved && batched->nodes == single->nodes &&
+                 batched->edges == single->edges && a.samples == b.samples && a.rejected == b.rejected &&
+                 batched->path.size() == single->path.size();
+    for (std::size_t k = 0; equal && k < batched->path.size(); ++k) equal = (batched->path[k].array() == single->path[k].array()).all();
+    same += equal ? 1 : 0;
+    for (const auto r : a.rejected) rejected += r;
+    checks_batched += batched->collision_checks;
+    checks_single += single->collision_checks;
+  }
+  MESSAGE("gap scene PRM: " << same << "/" << runs << " plans equal; checks " << checks_batched << " batched, "
+                            << checks_single << " one at a time; " << rejected << " samples rejected");
+  CHECK(same == runs);
+  CHECK(rejected > 0);
+  CHECK(checks_batched >= checks_single);
+}
+
 TEST_CASE("impossible scene: NoPath at a node cap or the sample limit, BudgetExhausted at a check budget") {
   const auto scene = make_scene(SceneKind::Impossible);
   auto prm = make_planner<Prm>(*scene);

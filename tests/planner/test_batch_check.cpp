@@ -210,7 +210,7 @@ TEST_CASE("the batched check agrees with the reference on sah_arm3 (clutter-32-s
 TEST_CASE("the batched check agrees with the reference on sah_tx90 (tx90-scenario1)") { sweep("tx90-scenario1"); }
 
 // The batch's joint rows come from PlanningSpace::to_joint_lanes, which must
-// be to_joints lane by lane, bit for bit, with the first lane out of range.
+// be to_joints lane by lane, bit for bit, and name the lanes out of range.
 void joint_lanes_sweep(const char* name) {
   const io::ScenarioFile s = scenario(name);
   const PlanningSpace space(s.robot.get());
@@ -225,13 +225,13 @@ void joint_lanes_sweep(const char* name) {
       for (int i = 0; i < space.dims(); ++i) xs[static_cast<std::size_t>(l)][i] = 1.02 * xs[static_cast<std::size_t>(l)][i] - 0.01;
     }
     JointBatch batch;
-    const int first_out = space.to_joint_lanes(xs.data(), n, batch);
+    const std::uint32_t outside_lanes = space.to_joint_lanes(xs.data(), n, batch);
     CHECK(batch.count == n);
-    int expected_out = -1;
+    std::uint32_t expected_outside = 0;
     for (int l = 0; l < n; ++l) {
       DofVector q;
       const bool inside = space.to_joints(xs[static_cast<std::size_t>(l)], q);
-      if (!inside && expected_out < 0) expected_out = l;
+      if (!inside) expected_outside |= 1u << l;
       outside += inside ? 0 : 1;
       ++lanes;
       for (int d = 0; d < q.size(); ++d) {
@@ -239,7 +239,7 @@ void joint_lanes_sweep(const char* name) {
         CHECK(std::memcmp(&lane, &q[d], sizeof lane) == 0);
       }
     }
-    CHECK(first_out == expected_out);
+    CHECK(outside_lanes == expected_outside);
   }
   MESSAGE(std::string(name) << ": " << lanes << " lanes, " << outside << " with a hand outside its ranges");
   CHECK(outside > 0);

@@ -32,10 +32,10 @@ class PlanningSpace {
   // false (q still filled) when a hand DOF leaves its joint range.
   bool to_joints(const DofVector& x, DofVector& q) const noexcept;
   // to_joints for n (1 .. kBatchLanes) points at once, into lanes [0, n) of
-  // `batch` (its count set to n), the same bits per lane: the first lane
-  // whose hand leaves its joint range, or -1. One pass per DOF without the
-  // per-point vector copies (a raked edge's batch of eight).
-  int to_joint_lanes(const DofVector* xs, int n, JointBatch& batch) const noexcept;
+  // `batch` (its count set to n), the same bits per lane. Returns the lanes
+  // whose hand leaves its joint range, lane i at bit i. One pass per DOF
+  // without the per-point vector copies.
+  std::uint32_t to_joint_lanes(const DofVector* xs, int n, JointBatch& batch) const noexcept;
   // The 13 hand DOF, normalized, for planning coordinates x.
   void hand_normalized(const DofVector& x, HandVector& hand) const noexcept;
   // Joint values -> planning coordinates. OutOfRange / NotInPmdMap (with the
@@ -96,11 +96,23 @@ class ConfigChecker {
   // counts; first_invalid is the lowest invalid one found in that batch);
   // with the reference check, one at a time up to the first invalid one.
   BatchVerdict valid_batch(const DofVector* xs, int n) noexcept;
+  // n configurations (1 .. kBatchLanes), every one decided, for samplers
+  // that draw a batch: lane i's verdict, reason and contact are valid()'s
+  // for xs[i] (the batched check's EveryLane mode, or valid() one at a time
+  // with the reference check). Each of the n counts as a check.
+  struct LaneVerdicts {
+    std::uint32_t valid = 0;  // lane i at bit i
+    std::array<Rejection, kBatchLanes> why{};
+    std::array<Contact, kBatchLanes> contact{};
+  };
+  void valid_lanes(const DofVector* xs, int n, LaneVerdicts& out) noexcept;
   // The hand alone (self-collision among hand shapes): arm-independent.
   bool hand_self_valid(const DofVector& x, Contact* contact = nullptr) noexcept;
 
   const PlanningSpace& space() const noexcept { return space_; }
   CollisionWorld& world() noexcept { return world_; }
+  // The reason valid() gives for a colliding configuration with this first contact.
+  Rejection rejection_of(const Contact& c) const noexcept;
   std::int64_t checks() const noexcept { return checks_; }
   void reset_counters() noexcept { checks_ = 0; }
 

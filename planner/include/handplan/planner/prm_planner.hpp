@@ -14,7 +14,9 @@
 //                    checked one candidate at a time, coarse to fine over the
 //                    path (path_sweep.hpp, as FIND PATH) or edge by edge
 //                    (edge_walk.hpp, as FIND PATH) per params.lazy_order.
-// Every prm_batch nodes, when start and goal share a component, search.
+// Every prm_batch nodes, when start and goal share a component, search. The
+// samples are drawn and checked a batch at a time under the batched check
+// (SampleBatch, full_space.hpp): the same samples and verdicts, in order.
 // Stops: solved; node limit, sample limit or a full edge buffer (after one
 // last search); check budget; cancel. full_space.hpp gives the statuses.
 //
@@ -68,7 +70,8 @@ class PrmPlanner {
  private:
   using Local = LocalPlanner<CheckerValidity>;
   // The sweep's validity: polls the budget and the cancel flag before each
-  // check (a refusal then ends the run; the edge it marked is not really invalid).
+  // check or batch (a refusal then ends the run; the edge it marked is not
+  // really invalid).
   struct PollingValidity {
     ConfigChecker* checker = nullptr;
     const PlanRequest* request = nullptr;
@@ -76,6 +79,13 @@ class PrmPlanner {
     bool operator()(const DofVector& x) const noexcept {
       *stop = poll_stop(*checker, *request);
       return *stop == Status::Ok && checker->valid(x);
+    }
+    // A batch of the sweep's points (raked over the path's edges), polled once:
+    // a refusal reads as its first point invalid, evaluated none.
+    BatchVerdict batch(const DofVector* xs, int n) const noexcept {
+      *stop = poll_stop(*checker, *request);
+      if (*stop != Status::Ok) return BatchVerdict{0, 0, true};
+      return checker->valid_batch(xs, n);
     }
   };
 
@@ -89,6 +99,7 @@ class PrmPlanner {
   Map map_;
   GraphSearch<MaxNodes> search_;
   Rng rng_;
+  SampleBatch samples_;
   RejectionStats rejections_;
   DefaultNeighborList near_;
   DefaultNodePath node_path_;
@@ -191,6 +202,7 @@ Status PrmPlanner<MaxNodes, MaxEdges>::plan(const PlanRequest& request, PlanResu
   map_.clear();
   map_.set_max_nodes(limit);  // 2..MaxNodes on an empty roadmap: cannot fail
   edge_levels_.fill(0);
+  samples_.reset();
   DofVector x_start, x_goal;
   Status st = begin_full_space_run(checker_, rejections_, rng_, request, result, x_start, x_goal);
   if (st != Status::Ok) return result.status = st;
@@ -225,8 +237,10 @@ Status PrmPlanner<MaxNodes, MaxEdges>::plan(const PlanRequest& request, PlanResu
     st = poll_stop(checker_, request);
     if (st != Status::Ok) break;
 
-    sample_full_space(rng_, dims, x);
-    if (!check_counted(checker_, x, rep, rejections_)) continue;
+    // The batched check draws a batch of samples at once, up to the sample limit.
+    const std::int64_t left = max_samples - rep.samples;
+    const int lanes = checker_.kind() == CheckerKind::Batched ? (left < kBatchLanes ? static_cast<int>(left) : kBatchLanes) : 1;
+    if (!samples_.next(checker_, rng_, dims, lanes, x, rep, rejections_)) continue;
     NodeId n = kNoNode;
     map_.add_node(x, 0, 1, &n);  // not full: checked above
     ++rep.nodes_added;
@@ -243,6 +257,7 @@ Status PrmPlanner<MaxNodes, MaxEdges>::plan(const PlanRequest& request, PlanResu
     }
   }
 
+  samples_.rewind(rng_);
   result.nodes = map_.node_count();
   result.edges = map_.edge_count();
   rep.components = map_.component_count();
