@@ -339,6 +339,13 @@ TEST_CASE("PRM: lazy and paper mode build the same roadmap nodes and find equall
   CHECK(lazy->collision_checks < paper->collision_checks);
 }
 
+// Both solved, with the same nodes and the same path bit for bit.
+static bool same_plan(const PlanResult& a, const PlanResult& b) {
+  bool equal = a.solved && b.solved && a.nodes == b.nodes && a.path.size() == b.path.size();
+  for (std::size_t k = 0; equal && k < a.path.size(); ++k) equal = (a.path[k].array() == b.path[k].array()).all();
+  return equal;
+}
+
 TEST_CASE("PRM: the lazy edge order changes the checks, not the plans (seeded sweep)") {
   // docs/PLANNER.md, "Lazy edge order": each search ends at the shortest valid
   // path of the roadmap whichever order checks the candidates' edges.
@@ -355,9 +362,7 @@ TEST_CASE("PRM: the lazy edge order changes the checks, not the plans (seeded sw
     check_solution(*scene, request, *ctf);
     request.params.lazy_order = LazyOrder::EdgeByEdge;
     const auto ebe = run(*prm, request);
-    bool equal = ctf->solved && ebe->solved && ctf->nodes == ebe->nodes && ctf->path.size() == ebe->path.size();
-    for (std::size_t k = 0; equal && k < ctf->path.size(); ++k) equal = (ctf->path[k].array() == ebe->path[k].array()).all();
-    same += equal ? 1 : 0;
+    same += same_plan(*ctf, *ebe) ? 1 : 0;
     checks_ctf += ctf->collision_checks;
     checks_ebe += ebe->collision_checks;
   }
@@ -386,10 +391,8 @@ TEST_CASE("PRM: samples drawn a batch at a time give the plans of one at a time 
     const auto single = run(*prm, request);
     const DimensionReport& a = batched->per_dim[0];
     const DimensionReport& b = single->per_dim[0];
-    bool equal = batched->solved && single->solved && batched->nodes == single->nodes &&
-                 batched->edges == single->edges && a.samples == b.samples && a.rejected == b.rejected &&
-                 batched->path.size() == single->path.size();
-    for (std::size_t k = 0; equal && k < batched->path.size(); ++k) equal = (batched->path[k].array() == single->path[k].array()).all();
+    const bool equal = same_plan(*batched, *single) && batched->edges == single->edges && a.samples == b.samples &&
+                       a.rejected == b.rejected;
     same += equal ? 1 : 0;
     for (const auto r : a.rejected) rejected += r;
     checks_batched += batched->collision_checks;
