@@ -20,8 +20,9 @@
 //                (RRT-Connect); then NoPath. It ends runs in which almost
 //                nothing is free (fewer than 1 in T samples).
 //   check budget params.max_checks > 0: BudgetExhausted once spent; it is
-//                polled before every sample and every segment check, so a run
-//                overshoots it by at most one segment's checks.
+//                polled before every sample and every segment check (every
+//                batch of them under the batched check), so a run overshoots it
+//                by at most one segment's checks or one batch.
 //   cancel       polled before every sample and every segment check.
 #pragma once
 
