@@ -12,6 +12,7 @@
 #include <cmath>
 
 #include "handplan/geometry/collision_world.hpp"
+#include "handplan/geometry/kinematics.hpp"
 
 namespace handplan {
 namespace {
@@ -533,7 +534,8 @@ void CollisionWorld::batch_free(JointBatch& batch, BatchMode mode, std::uint32_t
   }
   std::uint32_t open = (1u << n) - 1u;
   // Lanes outside the ranges (the culled pair lists do not hold for them), or
-  // every lane when the fast paths are off: config_free, lane by lane.
+  // every lane when the fast paths are off: config_free's test, lane by lane,
+  // without the hand's self pairs where skip_hand_self says so.
   for (int l = 0; l < n; ++l) {
     bool inside = fast_paths;
     for (int d = 0; d < dofs && inside; ++d) {
@@ -544,8 +546,12 @@ void CollisionWorld::batch_free(JointBatch& batch, BatchMode mode, std::uint32_t
     DofVector q(dofs);
     for (int d = 0; d < dofs; ++d) q[d] = batch.q[static_cast<std::size_t>(d)][static_cast<std::size_t>(l)];
     Contact c;
-    const bool free = config_free(q, &c);
-    --checks;  // counted above
+    if (fast_paths) {
+      forward(q, poses_);
+    } else {
+      forward_kinematics(*robot_, q, poses_);
+    }
+    const bool free = poses_free(poses_, ((skip_hand_self >> l) & 1u) == 0u, &c, within_ranges(q));
     open &= ~(1u << l);
     if (!free) {
       out.colliding |= 1u << l;

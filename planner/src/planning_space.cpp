@@ -185,22 +185,29 @@ Rejection ConfigChecker::rejection_of(const Contact& c) const noexcept {
   return hand_pair ? Rejection::HandSelf : Rejection::ArmSelf;
 }
 
-void ConfigChecker::valid_lanes(const DofVector* xs, int n, LaneVerdicts& out) noexcept {
+void ConfigChecker::valid_lanes(const DofVector* xs, int n, LaneVerdicts& out,
+                                const HandSelfVerdict* hand_self) noexcept {
   out = LaneVerdicts{};
   if (n <= 0) return;
   if (n > kBatchLanes) n = kBatchLanes;
+  auto verdict_of = [hand_self](int l) {
+    return hand_self != nullptr ? hand_self[l] : HandSelfVerdict::Unknown;
+  };
   if (kind_ == CheckerKind::Reference) {
     for (int l = 0; l < n; ++l) {
       const auto i = static_cast<std::size_t>(l);
-      if (valid(xs[l], &out.why[i], &out.contact[i])) out.valid |= 1u << l;
+      if (valid(xs[l], &out.why[i], &out.contact[i], verdict_of(l))) out.valid |= 1u << l;
     }
     return;
   }
   checks_ += n;
-  // A hand outside its ranges is JointRange without a collision check (as in
-  // valid()); the other lanes move down into a batch of their own.
+  // As in valid(): a hand outside its ranges is JointRange without a
+  // collision check, a hand known to collide with itself HandSelf without
+  // geometry; the other lanes move down into a batch of their own, those
+  // whose hand is known free skipping the hand's self pairs.
   const std::uint32_t outside = space_.to_joint_lanes(xs, n, batch_);
   std::array<int, kBatchLanes> lane_of{};
+  std::uint32_t skip_hand_self = 0;
   int k = 0;
   for (int l = 0; l < n; ++l) {
     const auto i = static_cast<std::size_t>(l);
@@ -208,6 +215,13 @@ void ConfigChecker::valid_lanes(const DofVector* xs, int n, LaneVerdicts& out) n
       out.why[i] = Rejection::JointRange;
       continue;
     }
+    const HandSelfVerdict known = verdict_of(l);
+    if (known == HandSelfVerdict::Colliding) {
+      ++world_.checks;
+      out.why[i] = Rejection::HandSelf;
+      continue;
+    }
+    if (known == HandSelfVerdict::Free) skip_hand_self |= 1u << k;
     if (k != l) {
       for (int d = 0; d < space_.robot().dof_count; ++d) {
         batch_.q[static_cast<std::size_t>(d)][static_cast<std::size_t>(k)] = batch_.q[static_cast<std::size_t>(d)][i];
@@ -218,7 +232,7 @@ void ConfigChecker::valid_lanes(const DofVector* xs, int n, LaneVerdicts& out) n
   batch_.count = k;
   if (k == 0) return;
   BatchResult r;
-  world_.batch_free(batch_, BatchMode::EveryLane, 0u, r);
+  world_.batch_free(batch_, BatchMode::EveryLane, skip_hand_self, r);
   for (int j = 0; j < k; ++j) {
     const int l = lane_of[static_cast<std::size_t>(j)];
     const auto i = static_cast<std::size_t>(l);

@@ -306,6 +306,61 @@ TEST_CASE("a lane whose hand self pairs are known free skips them") {
   CHECK(hand_self == 1);
 }
 
+TEST_CASE("valid_lanes with known hand verdicts gives valid()'s verdicts, lane by lane (seeded sweep)") {
+  // FIND PATH's layers pass each hand of S's cached self verdict
+  // (HandSelfVerdict) to the batch: Colliding is HandSelf without geometry,
+  // Free skips the hand's self pairs, as in valid().
+  const io::ScenarioFile s = scenario("iros09-scenario1");
+  auto lanes = std::make_unique<ConfigChecker>();
+  auto single = std::make_unique<ConfigChecker>();
+  REQUIRE(lanes->init(s.robot.get(), s.scene.get()) == Status::Ok);
+  REQUIRE(single->init(s.robot.get(), s.scene.get()) == Status::Ok);
+  const int dims = lanes->space().dims();
+  Rng rng(test::sweep_seed(1) + 31);
+  std::array<long, kRejectionKinds> by_reason{};
+  long valid_lanes = 0, total = 0;
+  for (int c = 0; c < test::sweep_count(400); ++c) {
+    const int n = 1 + static_cast<int>(rng.uniform() * kBatchLanes) % kBatchLanes;
+    std::array<DofVector, kBatchLanes> xs;
+    std::array<HandSelfVerdict, kBatchLanes> known{};
+    for (int l = 0; l < n; ++l) {
+      const auto i = static_cast<std::size_t>(l);
+      xs[i] = test::random_config(rng, dims);
+      for (int d = 0; d < dims; ++d) xs[i][d] = 1.02 * xs[i][d] - 0.01;  // some hands outside their ranges
+      const double u = rng.uniform();
+      known[i] = u < 0.4 ? HandSelfVerdict::Unknown : (u < 0.8 ? HandSelfVerdict::Free : HandSelfVerdict::Colliding);
+    }
+    ConfigChecker::LaneVerdicts out;
+    const std::int64_t before = lanes->checks();
+    lanes->valid_lanes(xs.data(), n, out, known.data());
+    CHECK(lanes->checks() - before == n);
+    for (int l = 0; l < n; ++l) {
+      const auto i = static_cast<std::size_t>(l);
+      Rejection why = Rejection::None;
+      Contact contact;
+      const bool ok = single->valid(xs[i], &why, &contact, known[i]);
+      ++total;
+      CHECK(((out.valid >> l) & 1u) == (ok ? 1u : 0u));
+      if (ok) {
+        ++valid_lanes;
+        continue;
+      }
+      by_reason[static_cast<std::size_t>(why)] += 1;
+      CHECK(out.why[i] == why);
+      CHECK(out.contact[i].kind == contact.kind);
+      CHECK(out.contact[i].a == contact.a);
+      CHECK(out.contact[i].b == contact.b);
+    }
+  }
+  MESSAGE(total << " lanes, " << valid_lanes << " valid; rejected: " << by_reason[static_cast<std::size_t>(Rejection::JointRange)]
+                << " joint range, " << by_reason[static_cast<std::size_t>(Rejection::HandSelf)] << " hand self, "
+                << by_reason[static_cast<std::size_t>(Rejection::Scene)] << " scene, "
+                << by_reason[static_cast<std::size_t>(Rejection::ArmSelf)] << " arm self");
+  CHECK(valid_lanes > 0);
+  CHECK(by_reason[static_cast<std::size_t>(Rejection::HandSelf)] > 0);
+  CHECK(by_reason[static_cast<std::size_t>(Rejection::JointRange)] > 0);
+}
+
 TEST_CASE("the batched check allocates nothing") {
   const io::ScenarioFile s = scenario("iros09-scenario2");
   auto world = std::make_unique<CollisionWorld>();

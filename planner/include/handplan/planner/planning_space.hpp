@@ -99,13 +99,15 @@ class ConfigChecker {
   // n configurations (1 .. kBatchLanes), every one decided, for samplers
   // that draw a batch: lane i's verdict, reason and contact are valid()'s
   // for xs[i] (the batched check's EveryLane mode, or valid() one at a time
-  // with the reference check). Each of the n counts as a check.
+  // with the reference check). Each of the n counts as a check. hand_self:
+  // null, or lane i's HandSelfVerdict at hand_self[i] (valid()'s argument).
   struct LaneVerdicts {
     std::uint32_t valid = 0;  // lane i at bit i
     std::array<Rejection, kBatchLanes> why{};
     std::array<Contact, kBatchLanes> contact{};
   };
-  void valid_lanes(const DofVector* xs, int n, LaneVerdicts& out) noexcept;
+  void valid_lanes(const DofVector* xs, int n, LaneVerdicts& out,
+                   const HandSelfVerdict* hand_self = nullptr) noexcept;
   // The hand alone (self-collision among hand shapes): arm-independent.
   bool hand_self_valid(const DofVector& x, Contact* contact = nullptr) noexcept;
 
