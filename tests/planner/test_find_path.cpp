@@ -235,6 +235,54 @@ TEST_CASE("the lazy edge order changes the checks, not the plans") {
   }
 }
 
+TEST_CASE("the layers' hands of S checked a batch at a time give the plans of one at a time (seeded sweep)") {
+  // docs/PLANNER.md: under the batched check FIND PATH checks the hands of S
+  // at a layer kBatchLanes at a time, ahead of their turn, and takes their
+  // verdicts in the paper's order; the reference check takes them one at a
+  // time. Every report field is compared, so a lane's reason must be the
+  // single check's too (a hand known to collide with itself: HandSelf).
+  const int runs = test::sweep_count(20);
+  auto planner = std::make_unique<PmdPlanner<>>();
+  auto batched = std::make_unique<PlanResult>();
+  auto single = std::make_unique<PlanResult>();
+  for (const char* name : {"iros09-scenario1", "iros09-scenario2", "tx90-scenario1"}) {
+    CAPTURE(name);
+    const io::ScenarioFile s = io::load_scenario(scenario_path(name));
+    REQUIRE(planner->init(s.robot.get(), s.scene.get()) == Status::Ok);
+    int same = 0, solved = 0;
+    std::int64_t checks_batched = 0, checks_single = 0, hand_self = 0;
+    for (int seed = 1; seed <= runs; ++seed) {
+      PlanRequest req = request_for(s, static_cast<std::uint64_t>(seed) + test::sweep_seed(0), EdgeMode::Lazy);
+      REQUIRE(req.params.checker == CheckerKind::Batched);
+      const Status st_batched = planner->plan(req, *batched);
+      req.params.checker = CheckerKind::Reference;
+      const Status st_single = planner->plan(req, *single);
+      bool equal = st_batched == st_single && batched->solved == single->solved &&
+                   batched->dimension == single->dimension && batched->dims_tried == single->dims_tried &&
+                   batched->nodes == single->nodes && batched->edges == single->edges &&
+                   batched->nodes_per_layer == single->nodes_per_layer && batched->path.size() == single->path.size();
+      for (std::size_t i = 0; equal && i < batched->path.size(); ++i) {
+        equal = (batched->path[i].array() == single->path[i].array()).all();
+      }
+      for (int d = 0; equal && d < batched->dims_tried; ++d) {
+        const DimensionReport& a = batched->per_dim[static_cast<std::size_t>(d)];
+        const DimensionReport& b = single->per_dim[static_cast<std::size_t>(d)];
+        equal = a.samples == b.samples && a.rejected == b.rejected && a.set_size == b.set_size &&
+                a.nodes_added == b.nodes_added && a.edges_added == b.edges_added;
+        hand_self += a.rejected[static_cast<std::size_t>(Rejection::HandSelf)];
+      }
+      same += equal ? 1 : 0;
+      solved += batched->solved ? 1 : 0;
+      checks_batched += batched->collision_checks;
+      checks_single += single->collision_checks;
+    }
+    MESSAGE(std::string(name) << ": " << same << "/" << runs << " plans equal (" << solved << " solved); checks " << checks_batched
+                 << " batched, " << checks_single << " one at a time; " << hand_self << " HandSelf rejections");
+    CHECK(same == runs);
+    CHECK(solved > 0);
+  }
+}
+
 TEST_CASE("the same seed gives the same path, bit for bit, step() equals plan()") {
   const io::ScenarioFile s = io::load_scenario(scenario_path("iros09-scenario2"));
   auto a = initialized<PmdPlanner<>>(s);

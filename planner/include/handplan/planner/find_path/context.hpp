@@ -83,17 +83,22 @@ struct Context {
   // reason) and to the tally of colliding pairs. hand_self: the hand's cached
   // self-collision verdict.
   bool check(const DofVector& x, HandSelfVerdict hand_self, Contact* contact_out) noexcept {
-    DimensionReport& rep = report();
     Rejection why = Rejection::None;
     Contact contact;
-    ++rep.samples;
     const bool ok = checker.valid(x, &why, &contact, hand_self);
+    count(ok, why, contact);
+    if (contact_out != nullptr) *contact_out = contact;
+    return ok;
+  }
+
+  // The bookkeeping of check() for a verdict found ahead (a batch's lane).
+  void count(bool ok, Rejection why, const Contact& contact) noexcept {
+    DimensionReport& rep = report();
+    ++rep.samples;
     if (!ok) {
       rep.rejected[static_cast<std::size_t>(why)] += 1;
       rejections.note(why, contact);
     }
-    if (contact_out != nullptr) *contact_out = contact;
-    return ok;
   }
 };
 

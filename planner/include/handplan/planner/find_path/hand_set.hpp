@@ -2,6 +2,13 @@
 // SC^j (HAND MOTION), half collision-free with the arm at the start θ_0, half
 // with the arm at the goal θ_{k_max-1}; at most T * N/2 tries per half. One
 // try (one check) per unit.
+//
+// Under the batched check the tries are drawn and checked a batch at a time:
+// as many as the half still needs free hands (at most kBatchLanes, never past
+// its tries), each of which would be tried one at a time too, since a try
+// finds at most one. The checks draw nothing from the generator, so the
+// draws, S and the reports are those of one try at a time, with no try
+// more; a batch of one is checked alone.
 #pragma once
 
 #include <array>
@@ -29,6 +36,7 @@ class HandSet : public UnitCursor<HandSet> {
     side_ = 0;
     found_ = 0;
     tries_ = 0;
+    ahead_count_ = ahead_next_ = 0;
   }
 
   int size() const noexcept { return size_; }
@@ -48,13 +56,33 @@ class HandSet : public UnitCursor<HandSet> {
       tries_ = 0;
       return ++side_ == 2 ? Status::Ok : Status::InProgress;  // 2a-i done: 2a-ii; 2a-ii done: S
     }
-    ++tries_;
     const DofVector& arm = ctx.theta[static_cast<std::size_t>(side_ == 0 ? 0 : ctx.k_max - 1)];
     HandSample h;
-    ctx.draw_hand(h.glove);
-    DofVector x;
-    ctx.compose(arm, h.glove, x);
-    if (ctx.check(x, HandSelfVerdict::Unknown, nullptr)) {
+    bool free = false;
+    if (ahead_next_ < ahead_count_) {
+      free = taken_ahead(ctx, h.glove);
+    } else {
+      const std::int64_t tries_left = static_cast<std::int64_t>(ctx.params.max_trials) * half - tries_;
+      int lanes = half - found_ < kBatchLanes ? half - found_ : kBatchLanes;
+      if (tries_left < lanes) lanes = static_cast<int>(tries_left);
+      if (ctx.checker.kind() == CheckerKind::Batched && lanes >= 2) {
+        for (int l = 0; l < lanes; ++l) {
+          ctx.draw_hand(ahead_glove_[static_cast<std::size_t>(l)]);
+          ctx.compose(arm, ahead_glove_[static_cast<std::size_t>(l)], ahead_x_[static_cast<std::size_t>(l)]);
+        }
+        ctx.checker.valid_lanes(ahead_x_.data(), lanes, ahead_);
+        ahead_count_ = lanes;
+        ahead_next_ = 0;
+        free = taken_ahead(ctx, h.glove);
+      } else {
+        ctx.draw_hand(h.glove);
+        DofVector x;
+        ctx.compose(arm, h.glove, x);
+        free = ctx.check(x, HandSelfVerdict::Unknown, nullptr);
+      }
+    }
+    ++tries_;
+    if (free) {
       h.hand_self = HandSelfVerdict::Free;
       set_[static_cast<std::size_t>(size_++)] = h;
       ++found_;
@@ -62,11 +90,27 @@ class HandSet : public UnitCursor<HandSet> {
     return Status::InProgress;
   }
 
+  // The next try of the batch drawn ahead: its hand into glove, its verdict counted.
+  template <class Map>
+  bool taken_ahead(Context<Map>& ctx, PmdVector& glove) noexcept {
+    const auto i = static_cast<std::size_t>(ahead_next_++);
+    glove = ahead_glove_[i];
+    const bool free = ((ahead_.valid >> i) & 1u) != 0u;
+    ctx.count(free, ahead_.why[i], ahead_.contact[i]);
+    if (ahead_next_ == ahead_count_) ahead_count_ = ahead_next_ = 0;
+    return free;
+  }
+
   std::array<HandSample, kMaxHandSet> set_{};
   int size_ = 0;
   int side_ = 0;              // 0: 2a-i (the arm at the start), 1: 2a-ii (at the goal)
   int found_ = 0;             // of this half
   std::int64_t tries_ = 0;    // of this half, up to T * N/2: beyond an int
+  // The tries drawn ahead: ahead_next_ .. ahead_count_ not yet taken.
+  std::array<PmdVector, kBatchLanes> ahead_glove_;
+  std::array<DofVector, kBatchLanes> ahead_x_;
+  ConfigChecker::LaneVerdicts ahead_;
+  int ahead_count_ = 0, ahead_next_ = 0;
 };
 
 }  // namespace handplan::find_path

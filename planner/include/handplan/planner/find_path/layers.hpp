@@ -7,8 +7,24 @@
 // `layer_trial_budget` trials in a row have failed at a layer (at j within
 // `layer_trial_budget_dims`), the layer's remaining hands of S get no
 // trials; a budget of 0 gives the paper's T each.
+//
+// Under the batched check the hands of S at θ_k are checked kBatchLanes at a
+// time, ahead of their turn (their checks draw nothing from the generator,
+// and nothing between two of them changes what they check: a hand's cached
+// self verdict changes only at its own check). Their verdicts are then taken
+// in the paper's order, so the nodes, trials and reports are those of one
+// check at a time; the checks counted grow by the lanes checked ahead when
+// a query stops in the middle of a batch.
+//
+// A hand of S's trials are drawn and checked a batch at a time too, once it
+// has made two: as many lanes as it has made trials (at most kBatchLanes, and
+// never past T or the layer's trial budget), so a batch overruns the first
+// free trial by fewer checks than came before it. The generator is saved
+// after each lane's draws and set back to just after the free trial, so what
+// follows draws what it would have drawn one trial at a time.
 #pragma once
 
+#include <array>
 #include <cstddef>
 
 #include "handplan/planner/find_path/context.hpp"
@@ -24,6 +40,8 @@ class LayerSampling : public UnitCursor<LayerSampling> {
     s_ = 0;
     trial_ = kHandOfS;
     failed_run_ = 0;
+    ahead_count_ = 0;
+    trials_count_ = trials_next_ = 0;
   }
 
  private:
@@ -62,7 +80,11 @@ class LayerSampling : public UnitCursor<LayerSampling> {
     bool ok = false;
     if (trial_ == kHandOfS) {
       ctx.compose(theta_k, hand.glove, x);
-      ok = ctx.check(x, hand.hand_self, &c);
+      if (ctx.checker.kind() == CheckerKind::Batched) {
+        ok = checked_ahead(ctx, set, c);
+      } else {
+        ok = ctx.check(x, hand.hand_self, &c);
+      }
       const RobotModel& robot = ctx.checker.space().robot();
       if (!ok && c.kind == ContactKind::Self && robot.shapes[static_cast<std::size_t>(c.a)].hand &&
           robot.shapes[static_cast<std::size_t>(c.b)].hand) {
@@ -70,12 +92,7 @@ class LayerSampling : public UnitCursor<LayerSampling> {
       }
     } else {
       // 2b-ii: a free trial ends the layer's run of failures, a failed one extends it.
-      DofVector arm;
-      ctx.draw_arm_near(theta_k, arm);
-      PmdVector glove;
-      ctx.draw_hand(glove);
-      ctx.compose(arm, glove, x);
-      ok = ctx.check(x, HandSelfVerdict::Unknown, &c);
+      ok = trial(ctx, theta_k, x, c);
       failed_run_ = ok ? 0 : failed_run_ + 1;
     }
     if (ok) {
@@ -89,10 +106,90 @@ class LayerSampling : public UnitCursor<LayerSampling> {
     return Status::InProgress;
   }
 
+  // Hand s_'s verdict at θ_k, from the batch checked ahead (checked now when
+  // s_ is not in it: the hands s_ .. s_ + kBatchLanes - 1 of S at θ_k).
+  template <class Map>
+  bool checked_ahead(Context<Map>& ctx, HandSet& set, Contact& c) noexcept {
+    if (ahead_count_ == 0 || ahead_k_ != k_ || s_ < ahead_first_ || s_ >= ahead_first_ + ahead_count_) {
+      const DofVector& theta_k = ctx.theta[static_cast<std::size_t>(k_)];
+      const int left = set.size() - s_;
+      ahead_count_ = left < kBatchLanes ? left : kBatchLanes;
+      ahead_first_ = s_;
+      ahead_k_ = k_;
+      std::array<HandSelfVerdict, kBatchLanes> known{};
+      for (int l = 0; l < ahead_count_; ++l) {
+        const auto i = static_cast<std::size_t>(l);
+        ctx.compose(theta_k, set[s_ + l].glove, ahead_x_[i]);
+        known[i] = set[s_ + l].hand_self;
+      }
+      ctx.checker.valid_lanes(ahead_x_.data(), ahead_count_, ahead_, known.data());
+    }
+    const auto i = static_cast<std::size_t>(s_ - ahead_first_);
+    const bool ok = ((ahead_.valid >> i) & 1u) != 0u;
+    c = ahead_.contact[i];
+    ctx.count(ok, ahead_.why[i], c);
+    return ok;
+  }
+
+  // One trial of 2b-ii into x: drawn and checked now, or taken from the
+  // batch of trials drawn ahead (see the top of this file).
+  template <class Map>
+  bool trial(Context<Map>& ctx, const DofVector& theta_k, DofVector& x, Contact& c) noexcept {
+    if (trials_next_ == trials_count_) {
+      int lanes = trial_ < kBatchLanes ? trial_ : kBatchLanes;
+      const PlannerParams& p = ctx.params;
+      if (p.max_trials - trial_ < lanes) lanes = p.max_trials - trial_;
+      if (trial_budget_applies(ctx) && p.layer_trial_budget - failed_run_ < lanes) {
+        lanes = p.layer_trial_budget - failed_run_;
+      }
+      if (ctx.checker.kind() != CheckerKind::Batched || lanes < 2) {
+        draw_trial(ctx, theta_k, x);
+        return ctx.check(x, HandSelfVerdict::Unknown, &c);
+      }
+      for (int l = 0; l < lanes; ++l) {
+        draw_trial(ctx, theta_k, trials_x_[static_cast<std::size_t>(l)]);
+        trials_after_[static_cast<std::size_t>(l)] = ctx.rng;
+      }
+      ctx.checker.valid_lanes(trials_x_.data(), lanes, trials_);
+      trials_count_ = lanes;
+      trials_next_ = 0;
+    }
+    const auto i = static_cast<std::size_t>(trials_next_++);
+    x = trials_x_[i];
+    const bool ok = ((trials_.valid >> i) & 1u) != 0u;
+    c = trials_.contact[i];
+    ctx.count(ok, trials_.why[i], c);
+    if (ok) {
+      ctx.rng = trials_after_[i];  // the trials after the free one were never drawn
+      trials_count_ = trials_next_ = 0;
+    }
+    return ok;
+  }
+
+  // A trial's draws: an arm within ρ of θ_k, then a hand of SC^j.
+  template <class Map>
+  static void draw_trial(Context<Map>& ctx, const DofVector& theta_k, DofVector& x) noexcept {
+    DofVector arm;
+    ctx.draw_arm_near(theta_k, arm);
+    PmdVector glove;
+    ctx.draw_hand(glove);
+    ctx.compose(arm, glove, x);
+  }
+
   int k_ = 0;                 // the layer: the arm at θ_k
   int s_ = 0;                 // the hand of S
   int trial_ = kHandOfS;      // 2b-ii trials made for it
   int failed_run_ = 0;        // trials failed in a row at this layer
+  // The hands of S checked ahead: ahead_first_ .. + ahead_count_ at θ_{ahead_k_}.
+  std::array<DofVector, kBatchLanes> ahead_x_;
+  ConfigChecker::LaneVerdicts ahead_;
+  int ahead_k_ = 0, ahead_first_ = 0, ahead_count_ = 0;
+  // The trials drawn ahead (trials_next_ .. trials_count_ not yet taken) and
+  // the generator after each one's draws.
+  std::array<DofVector, kBatchLanes> trials_x_;
+  std::array<Rng, kBatchLanes> trials_after_;
+  ConfigChecker::LaneVerdicts trials_;
+  int trials_count_ = 0, trials_next_ = 0;
 };
 
 }  // namespace handplan::find_path
