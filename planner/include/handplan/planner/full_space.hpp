@@ -32,6 +32,7 @@
 #include <cstdint>
 
 #include "handplan/config/status.hpp"
+#include "handplan/planner/checked_ahead.hpp"
 #include "handplan/planner/plan_result.hpp"
 #include "handplan/planner/planning_space.hpp"
 #include "handplan/planner/query.hpp"
@@ -61,46 +62,40 @@ inline bool check_counted(ConfigChecker& checker, const DofVector& x, DimensionR
 }
 
 // Full-space samples drawn a batch at a time and checked together
-// (ConfigChecker::valid_lanes), handed out one at a time in the order drawn:
-// the samples, verdicts, reasons and contacts of drawing and checking them one
-// at a time (check_counted). A batch's configurations all count as checks when
-// it is drawn, so a check budget may be overrun by less than one batch.
-// rewind() sets the generator back to just after the last sample handed out,
-// so that what comes after the sampling (the smoothing) draws what it would
-// have drawn without the batch's unused samples.
+// (CheckedAhead), handed out one at a time in the order drawn: the samples,
+// verdicts, reasons and contacts of drawing and checking them one at a time
+// (check_counted). A batch's configurations all count as checks when it is
+// drawn, so a check budget may be overrun by less than one batch. rewind()
+// sets the generator back to just after the last sample handed out, so that
+// what comes after the sampling (the smoothing) draws what it would have
+// drawn without the batch's unused samples.
 class SampleBatch {
  public:
-  void reset() noexcept { count_ = next_ = 0; }
+  void reset() noexcept { lanes_.clear(); }
   // The next sample into x, true when it is valid; `lanes_wanted` (1 ..
   // kBatchLanes) is how many to draw when a new batch is needed.
   bool next(ConfigChecker& checker, Rng& rng, int dims, int lanes_wanted, DofVector& x, DimensionReport& rep,
             RejectionStats& stats) noexcept {
-    if (next_ == count_) {
-      count_ = lanes_wanted < 1 ? 1 : (lanes_wanted > kBatchLanes ? kBatchLanes : lanes_wanted);
-      for (int l = 0; l < count_; ++l) {
-        sample_full_space(rng, dims, xs_[static_cast<std::size_t>(l)]);
-        after_[static_cast<std::size_t>(l)] = rng;
+    if (lanes_.empty()) {
+      const int n = lanes_wanted < 1 ? 1 : (lanes_wanted > kBatchLanes ? kBatchLanes : lanes_wanted);
+      for (int l = 0; l < n; ++l) {
+        sample_full_space(rng, dims, lanes_.lane(l));
+        lanes_.drawn(l, rng);
       }
-      checker.valid_lanes(xs_.data(), count_, verdicts_);
-      next_ = 0;
+      lanes_.check(checker, n);
     }
-    const auto i = static_cast<std::size_t>(next_++);
-    x = xs_[i];
+    Rejection why = Rejection::None;
+    Contact contact;
     ++rep.samples;
-    if ((verdicts_.valid >> i) & 1u) return true;
-    rep.rejected[static_cast<std::size_t>(verdicts_.why[i])] += 1;
-    stats.note(verdicts_.why[i], verdicts_.contact[i]);
+    if (lanes_.take(why, contact, &x)) return true;
+    rep.rejected[static_cast<std::size_t>(why)] += 1;
+    stats.note(why, contact);
     return false;
   }
-  void rewind(Rng& rng) const noexcept {
-    if (next_ > 0) rng = after_[static_cast<std::size_t>(next_ - 1)];
-  }
+  void rewind(Rng& rng) const noexcept { lanes_.rewind(rng); }
 
  private:
-  std::array<DofVector, kBatchLanes> xs_;
-  std::array<Rng, kBatchLanes> after_;
-  ConfigChecker::LaneVerdicts verdicts_;
-  int count_ = 0, next_ = 0;
+  CheckedAhead lanes_;
 };
 
 inline bool cancel_requested(const PlanRequest& request) noexcept {

@@ -16,6 +16,7 @@
 #include <cstdint>
 
 #include "handplan/planner/find_path/context.hpp"
+#include "handplan/planner/checked_ahead.hpp"
 #include "handplan/planner/find_path/cursor.hpp"
 #include "handplan/planner/plan_result.hpp"
 
@@ -36,7 +37,7 @@ class HandSet : public UnitCursor<HandSet> {
     side_ = 0;
     found_ = 0;
     tries_ = 0;
-    ahead_count_ = ahead_next_ = 0;
+    tries_ahead_.clear();
   }
 
   int size() const noexcept { return size_; }
@@ -59,27 +60,33 @@ class HandSet : public UnitCursor<HandSet> {
     const DofVector& arm = ctx.theta[static_cast<std::size_t>(side_ == 0 ? 0 : ctx.k_max - 1)];
     HandSample h;
     bool free = false;
-    if (ahead_next_ < ahead_count_) {
-      free = taken_ahead(ctx, h.glove);
-    } else {
+    if (tries_ahead_.empty()) {
       const std::int64_t tries_left = static_cast<std::int64_t>(ctx.params.max_trials) * half - tries_;
       int lanes = half - found_ < kBatchLanes ? half - found_ : kBatchLanes;
       if (tries_left < lanes) lanes = static_cast<int>(tries_left);
-      if (ctx.checker.kind() == CheckerKind::Batched && lanes >= 2) {
-        for (int l = 0; l < lanes; ++l) {
-          ctx.draw_hand(ahead_glove_[static_cast<std::size_t>(l)]);
-          ctx.compose(arm, ahead_glove_[static_cast<std::size_t>(l)], ahead_x_[static_cast<std::size_t>(l)]);
-        }
-        ctx.checker.valid_lanes(ahead_x_.data(), lanes, ahead_);
-        ahead_count_ = lanes;
-        ahead_next_ = 0;
-        free = taken_ahead(ctx, h.glove);
-      } else {
+      if (ctx.checker.kind() != CheckerKind::Batched || lanes < 2) {
         ctx.draw_hand(h.glove);
         DofVector x;
         ctx.compose(arm, h.glove, x);
         free = ctx.check(x, HandSelfVerdict::Unknown, nullptr);
+      } else {
+        for (int l = 0; l < lanes; ++l) {
+          PmdVector glove;
+          ctx.draw_hand(glove);
+          ctx.compose(arm, glove, tries_ahead_.lane(l));
+        }
+        tries_ahead_.check(ctx.checker, lanes);
       }
+    }
+    if (!tries_ahead_.empty()) {
+      // The next try of the batch drawn ahead; its hand is x past the arm.
+      DofVector x;
+      Rejection why = Rejection::None;
+      Contact contact;
+      free = tries_ahead_.take(why, contact, &x);
+      ctx.count(free, why, contact);
+      const int a = ctx.checker.space().arm_dims();
+      h.glove = x.segment(a, x.size() - a);
     }
     ++tries_;
     if (free) {
@@ -90,27 +97,12 @@ class HandSet : public UnitCursor<HandSet> {
     return Status::InProgress;
   }
 
-  // The next try of the batch drawn ahead: its hand into glove, its verdict counted.
-  template <class Map>
-  bool taken_ahead(Context<Map>& ctx, PmdVector& glove) noexcept {
-    const auto i = static_cast<std::size_t>(ahead_next_++);
-    glove = ahead_glove_[i];
-    const bool free = ((ahead_.valid >> i) & 1u) != 0u;
-    ctx.count(free, ahead_.why[i], ahead_.contact[i]);
-    if (ahead_next_ == ahead_count_) ahead_count_ = ahead_next_ = 0;
-    return free;
-  }
-
   std::array<HandSample, kMaxHandSet> set_{};
   int size_ = 0;
   int side_ = 0;              // 0: 2a-i (the arm at the start), 1: 2a-ii (at the goal)
   int found_ = 0;             // of this half
   std::int64_t tries_ = 0;    // of this half, up to T * N/2: beyond an int
-  // The tries drawn ahead: ahead_next_ .. ahead_count_ not yet taken.
-  std::array<PmdVector, kBatchLanes> ahead_glove_;
-  std::array<DofVector, kBatchLanes> ahead_x_;
-  ConfigChecker::LaneVerdicts ahead_;
-  int ahead_count_ = 0, ahead_next_ = 0;
+  CheckedAhead tries_ahead_;  // the tries drawn ahead, all of which the half makes
 };
 
 }  // namespace handplan::find_path

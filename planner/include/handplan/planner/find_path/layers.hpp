@@ -30,6 +30,7 @@
 #include "handplan/planner/find_path/context.hpp"
 #include "handplan/planner/find_path/cursor.hpp"
 #include "handplan/planner/find_path/hand_set.hpp"
+#include "handplan/planner/checked_ahead.hpp"
 
 namespace handplan::find_path {
 
@@ -40,8 +41,8 @@ class LayerSampling : public UnitCursor<LayerSampling> {
     s_ = 0;
     trial_ = kHandOfS;
     failed_run_ = 0;
-    ahead_count_ = 0;
-    trials_count_ = trials_next_ = 0;
+    hands_.clear();
+    trials_.clear();
   }
 
  private:
@@ -106,36 +107,34 @@ class LayerSampling : public UnitCursor<LayerSampling> {
     return Status::InProgress;
   }
 
-  // Hand s_'s verdict at θ_k, from the batch checked ahead (checked now when
-  // s_ is not in it: the hands s_ .. s_ + kBatchLanes - 1 of S at θ_k).
+  // Hand s_'s verdict at θ_k, from the batch checked ahead: the hands s_ ..
+  // s_ + kBatchLanes - 1 of S, checked when s_ is the first of them. Every
+  // lane is taken before the layer ends (a batch stops at S's end).
   template <class Map>
   bool checked_ahead(Context<Map>& ctx, HandSet& set, Contact& c) noexcept {
-    if (ahead_count_ == 0 || ahead_k_ != k_ || s_ < ahead_first_ || s_ >= ahead_first_ + ahead_count_) {
+    if (hands_.empty()) {
       const DofVector& theta_k = ctx.theta[static_cast<std::size_t>(k_)];
       const int left = set.size() - s_;
-      ahead_count_ = left < kBatchLanes ? left : kBatchLanes;
-      ahead_first_ = s_;
-      ahead_k_ = k_;
+      const int lanes = left < kBatchLanes ? left : kBatchLanes;
       std::array<HandSelfVerdict, kBatchLanes> known{};
-      for (int l = 0; l < ahead_count_; ++l) {
-        const auto i = static_cast<std::size_t>(l);
-        ctx.compose(theta_k, set[s_ + l].glove, ahead_x_[i]);
-        known[i] = set[s_ + l].hand_self;
+      for (int l = 0; l < lanes; ++l) {
+        ctx.compose(theta_k, set[s_ + l].glove, hands_.lane(l));
+        known[static_cast<std::size_t>(l)] = set[s_ + l].hand_self;
       }
-      ctx.checker.valid_lanes(ahead_x_.data(), ahead_count_, ahead_, known.data());
+      hands_.check(ctx.checker, lanes, known.data());
     }
-    const auto i = static_cast<std::size_t>(s_ - ahead_first_);
-    const bool ok = ((ahead_.valid >> i) & 1u) != 0u;
-    c = ahead_.contact[i];
-    ctx.count(ok, ahead_.why[i], c);
+    Rejection why = Rejection::None;
+    const bool ok = hands_.take(why, c);
+    ctx.count(ok, why, c);
     return ok;
   }
 
   // One trial of 2b-ii into x: drawn and checked now, or taken from the
-  // batch of trials drawn ahead (see the top of this file).
+  // batch of trials drawn ahead (see the top of this file). Every lane is
+  // taken but those after a free one (a batch stops at T and at the budget).
   template <class Map>
   bool trial(Context<Map>& ctx, const DofVector& theta_k, DofVector& x, Contact& c) noexcept {
-    if (trials_next_ == trials_count_) {
+    if (trials_.empty()) {
       int lanes = trial_ < kBatchLanes ? trial_ : kBatchLanes;
       const PlannerParams& p = ctx.params;
       if (p.max_trials - trial_ < lanes) lanes = p.max_trials - trial_;
@@ -147,21 +146,17 @@ class LayerSampling : public UnitCursor<LayerSampling> {
         return ctx.check(x, HandSelfVerdict::Unknown, &c);
       }
       for (int l = 0; l < lanes; ++l) {
-        draw_trial(ctx, theta_k, trials_x_[static_cast<std::size_t>(l)]);
-        trials_after_[static_cast<std::size_t>(l)] = ctx.rng;
+        draw_trial(ctx, theta_k, trials_.lane(l));
+        trials_.drawn(l, ctx.rng);
       }
-      ctx.checker.valid_lanes(trials_x_.data(), lanes, trials_);
-      trials_count_ = lanes;
-      trials_next_ = 0;
+      trials_.check(ctx.checker, lanes);
     }
-    const auto i = static_cast<std::size_t>(trials_next_++);
-    x = trials_x_[i];
-    const bool ok = ((trials_.valid >> i) & 1u) != 0u;
-    c = trials_.contact[i];
-    ctx.count(ok, trials_.why[i], c);
+    Rejection why = Rejection::None;
+    const bool ok = trials_.take(why, c, &x);
+    ctx.count(ok, why, c);
     if (ok) {
-      ctx.rng = trials_after_[i];  // the trials after the free one were never drawn
-      trials_count_ = trials_next_ = 0;
+      trials_.rewind(ctx.rng);  // the trials after the free one were never drawn
+      trials_.clear();
     }
     return ok;
   }
@@ -180,16 +175,8 @@ class LayerSampling : public UnitCursor<LayerSampling> {
   int s_ = 0;                 // the hand of S
   int trial_ = kHandOfS;      // 2b-ii trials made for it
   int failed_run_ = 0;        // trials failed in a row at this layer
-  // The hands of S checked ahead: ahead_first_ .. + ahead_count_ at θ_{ahead_k_}.
-  std::array<DofVector, kBatchLanes> ahead_x_;
-  ConfigChecker::LaneVerdicts ahead_;
-  int ahead_k_ = 0, ahead_first_ = 0, ahead_count_ = 0;
-  // The trials drawn ahead (trials_next_ .. trials_count_ not yet taken) and
-  // the generator after each one's draws.
-  std::array<DofVector, kBatchLanes> trials_x_;
-  std::array<Rng, kBatchLanes> trials_after_;
-  ConfigChecker::LaneVerdicts trials_;
-  int trials_count_ = 0, trials_next_ = 0;
+  CheckedAhead hands_;        // the hands of S at θ_k checked ahead
+  CheckedAhead trials_;       // a hand's trials drawn ahead
 };
 
 }  // namespace handplan::find_path
