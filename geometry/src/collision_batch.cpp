@@ -166,18 +166,21 @@ V3 apply(const GroupPose& p, const Vec3& x) noexcept {
           ((p.r[6] * splat(x.x()) + p.r[7] * splat(x.y())) + p.r[8] * splat(x.z())) + p.t[2]};
 }
 
-// Marks the lanes in `hits` as colliding with `contact` and closes them; true
-// when the batch is decided (any collision is enough, or no lane is left open).
+// Marks the lanes in `hits` as colliding with `contact` and closes them (in
+// LeadLane mode every lane but lane 0); true when the batch is decided (any
+// collision is enough, lane 0 collides, or no lane is left open).
 bool record_hits(std::uint32_t hits, Contact contact, BatchMode mode, std::uint32_t& open, BatchResult& out) noexcept {
   if (hits == 0) return false;
   out.colliding |= hits;
   open &= ~hits;
+  if (mode == BatchMode::LeadLane) open &= 1u;
+  const bool lead_hit = (hits & 1u) != 0u;
   while (hits != 0) {
     const int l = __builtin_ctz(hits);
     hits &= hits - 1;
     out.contact[static_cast<std::size_t>(l)] = contact;
   }
-  return mode == BatchMode::AnyCollision || open == 0;
+  return mode == BatchMode::AnyCollision || (mode == BatchMode::LeadLane && lead_hit) || open == 0;
 }
 
 }  // namespace
@@ -352,7 +355,8 @@ std::uint32_t CollisionWorld::narrow_lanes(int a, int b, bool scene, std::uint32
     }
     if (hit) {
       hits |= 1u << l;
-      if (mode == BatchMode::AnyCollision) break;
+      // LeadLane: lane 0 comes first, so after any hit the lanes left are closed.
+      if (mode != BatchMode::EveryLane) break;
     }
   }
   return hits;
@@ -537,6 +541,7 @@ void CollisionWorld::batch_free(JointBatch& batch, BatchMode mode, std::uint32_t
   // every lane when the fast paths are off: config_free's test, lane by lane,
   // without the hand's self pairs where skip_hand_self says so.
   for (int l = 0; l < n; ++l) {
+    if (((open >> l) & 1u) == 0u) continue;  // closed by LeadLane
     bool inside = fast_paths;
     for (int d = 0; d < dofs && inside; ++d) {
       const double q = batch.q[static_cast<std::size_t>(d)][static_cast<std::size_t>(l)];
@@ -556,7 +561,8 @@ void CollisionWorld::batch_free(JointBatch& batch, BatchMode mode, std::uint32_t
     if (!free) {
       out.colliding |= 1u << l;
       out.contact[static_cast<std::size_t>(l)] = c;
-      if (mode == BatchMode::AnyCollision) return;
+      if (mode == BatchMode::AnyCollision || (mode == BatchMode::LeadLane && l == 0)) return;
+      if (mode == BatchMode::LeadLane) open &= 1u;
     }
   }
   if (open == 0) return;

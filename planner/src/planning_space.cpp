@@ -156,6 +156,10 @@ bool ConfigChecker::hand_self_valid(const DofVector& x, Contact* contact) noexce
 
 bool ConfigChecker::valid(const DofVector& x, Rejection* why, Contact* contact, HandSelfVerdict hand_self) noexcept {
   ++checks_;
+  return decide(x, why, contact, hand_self);
+}
+
+bool ConfigChecker::decide(const DofVector& x, Rejection* why, Contact* contact, HandSelfVerdict hand_self) noexcept {
   Contact local;
   Contact* c = contact != nullptr ? contact : &local;
   *c = Contact{};
@@ -279,6 +283,53 @@ BatchVerdict ConfigChecker::valid_batch(const DofVector* xs, int n) noexcept {
     }
   }
   return v;
+}
+
+bool ConfigChecker::valid_lead(const DofVector* xs, int n, Rejection* why, Contact* contact,
+                               BatchVerdict* rest) noexcept {
+  *rest = BatchVerdict{};
+  if (n > kBatchLanes) n = kBatchLanes;
+  if (kind_ == CheckerKind::Reference || n <= 1) {
+    rest->evaluated = 1;
+    if (!valid(xs[0], why, contact)) return false;
+    if (n <= 1) return true;
+    const BatchVerdict v = valid_batch(xs + 1, n - 1);
+    rest->evaluated += v.evaluated;
+    rest->first_invalid = v.first_invalid < 0 ? -1 : v.first_invalid + 1;
+    rest->prefix_valid = v.prefix_valid;
+    return true;
+  }
+  rest->evaluated = n;
+  checks_ += n;
+  Contact local;
+  Contact* c = contact != nullptr ? contact : &local;
+  *c = Contact{};
+  const std::uint32_t outside = space_.to_joint_lanes(xs, n, batch_);
+  if (outside != 0u) {
+    // As valid_batch: a point outside the hand's ranges is invalid without a
+    // collision check; the lead is then decided alone, as valid() decides it.
+    world_.checks += static_cast<std::uint64_t>(n - 1);
+    if ((outside & 1u) != 0u) {
+      if (why != nullptr) *why = Rejection::JointRange;
+      return false;
+    }
+    rest->first_invalid = __builtin_ctz(outside);
+    rest->prefix_valid = false;
+    return decide(xs[0], why, c, HandSelfVerdict::Unknown);
+  }
+  BatchResult r;
+  world_.batch_free(batch_, BatchMode::LeadLane, 0u, r);
+  if ((r.colliding & 1u) != 0u) {
+    *c = r.contact[0];
+    if (why != nullptr) *why = rejection_of(*c);
+    return false;
+  }
+  if (why != nullptr) *why = Rejection::None;
+  if (r.colliding != 0u) {
+    rest->first_invalid = r.first_colliding();
+    rest->prefix_valid = false;
+  }
+  return true;
 }
 
 }  // namespace handplan

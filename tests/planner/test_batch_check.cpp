@@ -361,6 +361,82 @@ TEST_CASE("valid_lanes with known hand verdicts gives valid()'s verdicts, lane b
   CHECK(by_reason[static_cast<std::size_t>(Rejection::JointRange)] > 0);
 }
 
+// valid_lead's batches as an extension makes them: its new configuration,
+// then points of the segment back to the node it grows from.
+void lead_sweep(const char* name) {
+  const io::ScenarioFile s = scenario(name);
+  auto lead = std::make_unique<ConfigChecker>();
+  auto single = std::make_unique<ConfigChecker>();
+  REQUIRE(lead->init(s.robot.get(), s.scene.get()) == Status::Ok);
+  REQUIRE(single->init(s.robot.get(), s.scene.get()) == Status::Ok);
+  const PlanningSpace& space = lead->space();
+  const int dims = space.dims();
+  DofVector x_start, x_goal;
+  REQUIRE(space.from_joints(s.start.q, x_start) == Status::Ok);
+  REQUIRE(space.from_joints(s.goal.q, x_goal) == Status::Ok);
+  Rng rng(test::sweep_seed(1) + 57);
+  std::array<long, kRejectionKinds> by_reason{};
+  long lead_valid = 0, rest_blocked = 0, rest_free = 0;
+  for (int c = 0; c < test::sweep_count(600); ++c) {
+    const int n = 1 + static_cast<int>(rng.uniform() * kBatchLanes) % kBatchLanes;
+    // A node near the start-goal line, a new configuration up to 0.3 away
+    // (a hair past [0, 1] at times: hands outside their ranges).
+    DofVector from = x_start + rng.uniform() * (x_goal - x_start);
+    for (int d = 0; d < dims; ++d) from[d] += 0.1 * (rng.uniform() - 0.5);
+    DofVector to = from;
+    for (int d = 0; d < dims; ++d) to[d] += 0.3 * (rng.uniform() - 0.5);
+    std::array<DofVector, kBatchLanes> xs;
+    xs[0] = to;
+    for (int l = 1; l < n; ++l) xs[static_cast<std::size_t>(l)] = from + rng.uniform() * (to - from);
+    Rejection why = Rejection::None;
+    Contact contact;
+    BatchVerdict rest;
+    const std::int64_t before = lead->checks();
+    const bool ok = lead->valid_lead(xs.data(), n, &why, &contact, &rest);
+    CHECK(lead->checks() - before == n);
+    CHECK(rest.evaluated == n);
+    Rejection why1 = Rejection::None;
+    Contact contact1;
+    const bool ok1 = single->valid(xs[0], &why1, &contact1);
+    REQUIRE(ok == ok1);
+    if (!ok) {
+      by_reason[static_cast<std::size_t>(why1)] += 1;
+      CHECK(why == why1);
+      CHECK(contact.kind == contact1.kind);
+      CHECK(contact.a == contact1.a);
+      CHECK(contact.b == contact1.b);
+      continue;
+    }
+    ++lead_valid;
+    int first_bad = -1;
+    for (int l = 1; l < n && first_bad < 0; ++l) first_bad = single->valid(xs[static_cast<std::size_t>(l)]) ? -1 : l;
+    CHECK((rest.first_invalid >= 0) == (first_bad >= 0));
+    if (rest.first_invalid >= 0) {
+      CHECK(rest.first_invalid >= 1);
+      CHECK(rest.first_invalid < n);
+      CHECK_FALSE(single->valid(xs[static_cast<std::size_t>(rest.first_invalid)]));
+      ++rest_blocked;
+    } else {
+      ++rest_free;
+    }
+  }
+  MESSAGE(std::string(name) << ": lead valid " << lead_valid << " (rest blocked " << rest_blocked << ", free " << rest_free
+               << "); lead rejected: " << by_reason[static_cast<std::size_t>(Rejection::JointRange)] << " joint range, "
+               << by_reason[static_cast<std::size_t>(Rejection::HandSelf)] << " hand self, "
+               << by_reason[static_cast<std::size_t>(Rejection::Scene)] << " scene, "
+               << by_reason[static_cast<std::size_t>(Rejection::ArmSelf)] << " arm self");
+  CHECK(rest_blocked > 0);
+  CHECK(rest_free > 0);
+  CHECK(by_reason[static_cast<std::size_t>(Rejection::Scene)] > 0);
+}
+
+TEST_CASE("valid_lead decides its first configuration as valid() and the rest as valid_batch (seeded sweep)") {
+  // rrtc's and PMD-Connect's extensions check their new configuration in its
+  // segment's first batch (BatchMode::LeadLane).
+  lead_sweep("iros09-scenario1");
+  lead_sweep("clutter-32-seed5");
+}
+
 TEST_CASE("the batched check allocates nothing") {
   const io::ScenarioFile s = scenario("iros09-scenario2");
   auto world = std::make_unique<CollisionWorld>();
@@ -383,6 +459,7 @@ TEST_CASE("the batched check allocates nothing") {
       world->batch_free(b, BatchMode::EveryLane, 0u, r);
       colliding += r.colliding != 0u ? 1 : 0;
       world->batch_free(b, BatchMode::AnyCollision, 0u, r);
+      world->batch_free(b, BatchMode::LeadLane, 0u, r);
     }
     CHECK(world->config_free_batched(s.start.q));
     CHECK(count.count() == 0);

@@ -31,6 +31,24 @@ struct Recorder {
   }
 };
 
+// The same, taking the points a batch at a time (a batched functor), and
+// recording where each batch starts.
+struct BatchRecorder {
+  std::vector<DofVector>* seen;
+  std::vector<std::size_t>* batch_starts;
+  bool operator()(const DofVector& q) const {
+    seen->push_back(q);
+    return true;
+  }
+  BatchVerdict batch(const DofVector* qs, int n) const {
+    batch_starts->push_back(seen->size());
+    for (int i = 0; i < n; ++i) seen->push_back(qs[i]);
+    BatchVerdict v;
+    v.evaluated = n;
+    return v;
+  }
+};
+
 // Parameter of q along from -> to.
 double parameter(const DofVector& from, const DofVector& to, const DofVector& q) {
   const DofVector d = to - from;
@@ -79,7 +97,7 @@ TEST_CASE("bisection_depth is the smallest depth whose spacing meets the resolut
   CHECK(bisection_depth(std::ldexp(1.0, kMaxBisectionDepth) * 1.5, 1.0) == -1);
 }
 
-TEST_CASE("the local planner checks the end first, then in bisection order") {
+TEST_CASE("the local planner checks the ends first (the start only when asked), then in bisection order") {
   const int cases = test::sweep_count(50);
   Rng rng(test::sweep_seed(32));
   std::vector<DofVector> seen;
@@ -96,11 +114,16 @@ TEST_CASE("the local planner checks the end first, then in bisection order") {
     if (std::fabs(levels - std::round(levels)) < 1e-9) continue;
     const int depth = levels <= 0.0 ? 0 : static_cast<int>(std::ceil(levels));
 
-    for (const bool check_end : {true, false}) {
+    for (const int ends : {0, 1, 2, 3}) {
+      const bool check_end = (ends & 1) != 0;
+      const bool check_from = (ends & 2) != 0;
       seen.clear();
       LocalPlanner<Recorder> planner(Recorder{&seen}, resolution);
-      REQUIRE(planner.check_segment(from, to, check_end));
+      SegmentProgress progress;
+      planner.begin_segment(progress, from, to, check_end, check_from);
+      REQUIRE(planner.advance_segment(progress, 0) == SegmentState::Free);
       std::vector<double> expected;
+      if (check_from) expected.push_back(0.0);
       if (check_end) expected.push_back(1.0);
       for (int level = 1; level <= depth; ++level) {
         for (int i = 1; i < (1 << level); i += 2) expected.push_back(std::ldexp(static_cast<double>(i), -level));
@@ -119,7 +142,18 @@ TEST_CASE("the local planner checks the end first, then in bisection order") {
       for (std::size_t k = 1; k < t.size(); ++k) widest = std::max(widest, (t[k] - t[k - 1]) * length);
       CHECK(widest <= resolution * (1 + 1e-9));
       if (depth > 0) CHECK(2.0 * widest > resolution);
-      if (check_end) CHECK(seen[0] == to);
+      if (check_from) CHECK(seen[0] == from);
+      if (check_end) CHECK(seen[check_from ? 1 : 0] == to);
+      // A batched functor gets the same points in the same order, kBatchLanes
+      // at a time: the ends lead the first batch.
+      std::vector<DofVector> batched;
+      std::vector<std::size_t> starts;
+      LocalPlanner<BatchRecorder> batch_planner(BatchRecorder{&batched, &starts}, resolution);
+      batch_planner.begin_segment(progress, from, to, check_end, check_from);
+      REQUIRE(batch_planner.advance_segment(progress, 0) == SegmentState::Free);
+      REQUIRE(batched.size() == seen.size());
+      for (std::size_t k = 0; k < seen.size(); ++k) CHECK(batched[k] == seen[k]);
+      for (std::size_t b = 0; b < starts.size(); ++b) CHECK(starts[b] == b * static_cast<std::size_t>(kBatchLanes));
     }
   }
 }

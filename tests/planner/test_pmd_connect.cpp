@@ -16,6 +16,7 @@
 #include "alloc_counter.hpp"
 #include "handplan/planner/pmd_connect.hpp"
 #include "handplan/planner/pmd_planner.hpp"
+#include "handplan/planner/rrt_connect.hpp"
 #include "scenario_io.hpp"
 #include "test_support.hpp"
 #include "validate_path.hpp"
@@ -136,6 +137,84 @@ TEST_CASE("pmd-connect: tree nodes lie in the subspace of their stage, stages ne
   CHECK(highest >= 2);
   CHECK(result->dimension == result->dims_tried);
   expect_valid_path(s, planner->checker().space(), *result);
+}
+
+namespace {
+
+// Plans of the batched check against the reference check, which checks an
+// extension's new configuration on its own before its segment, one
+// configuration at a time: equal paths, trees, samples and rejections.
+bool same_plan(const PlanResult& a, const PlanResult& b) {
+  if (!same_path(a, b) || a.status != b.status || a.nodes != b.nodes || a.edges != b.edges ||
+      a.dimension != b.dimension || a.dims_tried != b.dims_tried) {
+    return false;
+  }
+  for (int j = 0; j < a.dims_tried; ++j) {
+    const DimensionReport& x = a.per_dim[static_cast<std::size_t>(j)];
+    const DimensionReport& y = b.per_dim[static_cast<std::size_t>(j)];
+    if (x.samples != y.samples || x.rejected != y.rejected || x.nodes_added != y.nodes_added ||
+        x.top_scene_count != y.top_scene_count || x.top_self_count != y.top_self_count ||
+        x.top_scene_pair.a != y.top_scene_pair.a || x.top_scene_pair.b != y.top_scene_pair.b) {
+      return false;
+    }
+  }
+  return true;
+}
+
+}  // namespace
+
+TEST_CASE("pmd-connect and rrtc: a new configuration checked in its segment's first batch gives the plans of checking it alone") {
+  // docs/PLANNER.md: an extension's new configuration goes first in its
+  // segment's first batch (LeadCheck, BatchMode::LeadLane) under the batched
+  // check; the reference check decides it on its own first.
+  const int runs = test::sweep_count(8);
+  auto connect = std::make_unique<PmdConnectPlanner<>>();
+  auto rrtc = std::make_unique<RrtConnectPlanner<>>();
+  auto batched = std::make_unique<PlanResult>();
+  auto single = std::make_unique<PlanResult>();
+  for (const char* name : {"iros09-scenario1", "clutter-8-seed1"}) {
+    CAPTURE(name);
+    const io::ScenarioFile s = io::load_scenario(scenario_path(name));
+    REQUIRE(connect->init(s.robot.get(), s.scene.get()) == Status::Ok);
+    REQUIRE(rrtc->init(s.robot.get(), s.scene.get()) == Status::Ok);
+    int same_connect = 0, same_rrtc = 0, same_failures = 0;
+    std::int64_t rejected = 0, checks_batched = 0, checks_single = 0;
+    for (int i = 0; i < runs; ++i) {
+      PlanRequest req = request_for(s, test::sweep_seed(1) + static_cast<std::uint64_t>(i));
+      REQUIRE(req.params.checker == CheckerKind::Batched);
+      PlanRequest ref = req;
+      ref.params.checker = CheckerKind::Reference;
+      connect->plan(req, *batched);
+      std::array<std::array<std::int64_t, kFailureCauses>, kMaxPmdDims> failures{};
+      for (int j = 1; j <= batched->dims_tried; ++j) {
+        for (int c = 0; c < kFailureCauses; ++c) failures[static_cast<std::size_t>(j - 1)][static_cast<std::size_t>(c)] = connect->failures(j, static_cast<FailureCause>(c));
+      }
+      checks_batched += batched->collision_checks;
+      connect->plan(ref, *single);
+      checks_single += single->collision_checks;
+      same_connect += same_plan(*batched, *single) ? 1 : 0;
+      bool failures_equal = true;
+      for (int j = 1; j <= single->dims_tried; ++j) {
+        for (int c = 0; c < kFailureCauses; ++c) {
+          failures_equal = failures_equal && failures[static_cast<std::size_t>(j - 1)][static_cast<std::size_t>(c)] ==
+                                                 connect->failures(j, static_cast<FailureCause>(c));
+        }
+      }
+      same_failures += failures_equal ? 1 : 0;
+      for (const auto r : single->per_dim[0].rejected) rejected += r;
+      rrtc->plan(req, *batched);
+      rrtc->plan(ref, *single);
+      same_rrtc += same_plan(*batched, *single) ? 1 : 0;
+      for (const auto r : single->per_dim[0].rejected) rejected += r;
+    }
+    MESSAGE(std::string(name) << ": pmd-connect " << same_connect << "/" << runs << " plans equal (failure causes " << same_failures
+                 << "/" << runs << "), rrtc " << same_rrtc << "/" << runs << "; pmd-connect checks " << checks_batched
+                 << " batched, " << checks_single << " one at a time; " << rejected << " new configurations rejected");
+    CHECK(same_connect == runs);
+    CHECK(same_failures == runs);
+    CHECK(same_rrtc == runs);
+    CHECK(rejected > 0);
+  }
 }
 
 TEST_CASE("pmd-connect: a stage ends only after its stall budget") {

@@ -50,6 +50,11 @@ struct ShapePair {
 enum class BatchMode : std::uint8_t {
   AnyCollision,  // stop at the first lane proven colliding (an edge check)
   EveryLane,     // a verdict and first contact for every lane (a batch of samples)
+  // Lane 0 decided as EveryLane decides it, the others as AnyCollision: the
+  // batch stops at lane 0's first contact, and a contact in another lane
+  // closes every lane but lane 0 (an extension's new configuration and the
+  // first points of its segment).
+  LeadLane,
 };
 
 // What a batched check found. Every lane in use was evaluated (its forward

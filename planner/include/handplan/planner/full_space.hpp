@@ -52,13 +52,23 @@ inline bool check_counted(ConfigChecker& checker, const DofVector& x, DimensionR
                           RejectionStats& stats) noexcept {
   Rejection why = Rejection::None;
   Contact contact;
-  ++rep.samples;
   const bool ok = checker.valid(x, &why, &contact);
-  if (!ok) {
-    rep.rejected[static_cast<std::size_t>(why)] += 1;
-    stats.note(why, contact);
-  }
+  count_sample(ok, why, contact, rep, stats);
   return ok;
+}
+
+// Whether an extension's new configuration goes first in its segment's
+// first batch (LeadCheck) rather than being checked on its own before the
+// segment: while at most a third of the new configurations so far (`rep`'s
+// samples) were rejected. The verdicts are the same either way; the cost is
+// not: a new configuration that is valid costs one lane of a batch instead of
+// a single check, a rejected one a batch's lanes up to its first contact, so
+// where most are rejected (cluttered scenes) checking it alone is cheaper
+// (docs/PLANNER.md, "Extensions").
+inline bool lead_in_batch(const DimensionReport& rep) noexcept {
+  std::int64_t rejected = 0;
+  for (const std::int64_t r : rep.rejected) rejected += r;
+  return 3 * rejected <= rep.samples;
 }
 
 // Full-space samples drawn a batch at a time and checked together
@@ -86,11 +96,9 @@ class SampleBatch {
     }
     Rejection why = Rejection::None;
     Contact contact;
-    ++rep.samples;
-    if (lanes_.take(why, contact, &x)) return true;
-    rep.rejected[static_cast<std::size_t>(why)] += 1;
-    stats.note(why, contact);
-    return false;
+    const bool ok = lanes_.take(why, contact, &x);
+    count_sample(ok, why, contact, rep, stats);
+    return ok;
   }
   void rewind(Rng& rng) const noexcept { lanes_.rewind(rng); }
 

@@ -3,7 +3,8 @@
 // asks a caller's validity functor about each sample:
 //   bool valid(const DofVector& q)   (a template parameter, no std::function)
 // Order: the segment's end first (the start is known valid: it is a roadmap
-// node or the previous waypoint), then interior points in bisection order
+// node or the previous waypoint; when it is not, it goes before the end),
+// then interior points in bisection order
 // (midpoint, quarter points, eighth points, ...) until neighbouring samples
 // are at most `resolution` apart. Bisection order finds an obstacle in the
 // middle of a long segment after few checks, and it stops at the first
@@ -48,6 +49,7 @@ struct SegmentProgress {
   int depth = 0;
   int level = 1;              // bisection level being sampled
   std::int64_t index = 1;     // odd numerator at that level
+  bool from_pending = false;  // `from` still to be checked (before `to`)
   bool end_pending = false;   // `to` still to be checked
   SegmentState state = SegmentState::Blocked;
 };
@@ -78,8 +80,10 @@ class LocalPlanner {
   // The same check spread over several calls (an incremental planner's
   // bounded steps): begin_segment() sets it up without checking anything;
   // each advance_segment() does at most max_checks (0: no limit) more checks
-  // in check_segment's order and says whether the verdict is in.
-  void begin_segment(SegmentProgress& p, const DofVector& from, const DofVector& to, bool check_end) noexcept {
+  // in check_segment's order and says whether the verdict is in. check_from:
+  // `from` is not known valid either and goes first, before `to`.
+  void begin_segment(SegmentProgress& p, const DofVector& from, const DofVector& to, bool check_end,
+                     bool check_from = false) noexcept {
     p = SegmentProgress{};
     if (from.size() != to.size()) {
       p.state = SegmentState::Blocked;
@@ -92,6 +96,7 @@ class LocalPlanner {
     }
     p.from = from;
     p.delta = to - from;
+    p.from_pending = check_from;
     p.end_pending = check_end;
     p.to = to;
     p.level = 1;
@@ -112,11 +117,17 @@ class LocalPlanner {
     for (;;) {
       // The next points: a batch, if the allowance has any check left.
       int n = 0;
-      if (left == 0) return p.level > p.depth && !p.end_pending ? p.state = SegmentState::Free : SegmentState::Pending;
-      if (p.end_pending) {
+      if (left == 0) {
+        const bool done = p.level > p.depth && !p.end_pending && !p.from_pending;
+        return done ? p.state = SegmentState::Free : SegmentState::Pending;
+      }
+      if (p.from_pending) {
+        p.from_pending = false;
+        batch[static_cast<std::size_t>(n++)] = p.from;
+      }
+      if (p.end_pending && n < kLanes) {
         p.end_pending = false;
-        batch[0] = p.to;
-        n = 1;
+        batch[static_cast<std::size_t>(n++)] = p.to;
       }
       while (n < kLanes && p.level <= p.depth) {
         const std::int64_t denominator = std::int64_t{1} << p.level;

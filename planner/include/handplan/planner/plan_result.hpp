@@ -28,6 +28,16 @@ struct DimensionReport {
   bool start_goal_connected = false;
 };
 
+// A checked sample's bookkeeping: one more sample, and when it was rejected,
+// its reason and colliding pair.
+inline void count_sample(bool valid, Rejection why, const Contact& contact, DimensionReport& rep,
+                         RejectionStats& stats) noexcept {
+  ++rep.samples;
+  if (valid) return;
+  rep.rejected[static_cast<std::size_t>(why)] += 1;
+  stats.note(why, contact);
+}
+
 struct PlanResult {
   Status status = Status::InvalidArgument;
   bool solved = false;

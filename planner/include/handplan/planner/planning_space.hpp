@@ -108,6 +108,14 @@ class ConfigChecker {
   };
   void valid_lanes(const DofVector* xs, int n, LaneVerdicts& out,
                    const HandSelfVerdict* hand_self = nullptr) noexcept;
+  // An extension's new configuration and the first points of its segment in
+  // one batch (n in 1 .. kBatchLanes): xs[0] is decided as valid(xs[0])
+  // decides it (false, its reason into *why and first contact into *contact
+  // when it is invalid); while it is valid, xs[1 .. n-1] are decided as
+  // valid_batch decides them (*rest: their verdict, indices from 1). The
+  // batched check evaluates the n together (BatchMode::LeadLane); the
+  // reference check one at a time. Every configuration evaluated counts.
+  bool valid_lead(const DofVector* xs, int n, Rejection* why, Contact* contact, BatchVerdict* rest) noexcept;
   // The hand alone (self-collision among hand shapes): arm-independent.
   bool hand_self_valid(const DofVector& x, Contact* contact = nullptr) noexcept;
 
@@ -121,6 +129,9 @@ class ConfigChecker {
  private:
   PlanningSpace space_;
   CollisionWorld world_;
+  // valid()'s verdict without counting the check.
+  bool decide(const DofVector& x, Rejection* why, Contact* contact, HandSelfVerdict hand_self) noexcept;
+
   CheckerKind kind_ = CheckerKind::Batched;
   FramePoses poses_;
   DofVector q_;

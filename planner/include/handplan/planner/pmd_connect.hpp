@@ -32,8 +32,9 @@
 // Incremental like FIND PATH: begin() checks the query, step(budget) works
 // until about `budget` checks more are spent; one unit is a sample, one new
 // configuration's check, a piece of a segment check (paused and resumed at the
-// step's allowance), one smoothing attempt's checks; a unit without a check
-// counts as one. plan() = begin() + step(0). Limits as the full-space
+// step's allowance; the first piece holds the new configuration when it goes
+// in the segment's first batch, docs/PLANNER.md "Extensions"), one smoothing
+// attempt's checks; a unit without a check counts as one. plan() = begin() + step(0). Limits as the full-space
 // baselines (full_space.hpp): node limit, max_trials * node-limit iterations
 // (NoPath), max_checks (BudgetExhausted), cancel (Cancelled); a found path is
 // always smoothed and returned. Allocation-free and exception-free after
@@ -126,10 +127,12 @@ class PmdConnectPlanner : public IncrementalPlanner<PmdConnectPlanner<MaxNodes>>
     int tree = 0;
     int from = 0;
     bool connecting = false;  // the CONNECT of the other tree (false: the EXTEND toward the sample)
-    bool end_checked = false;
+    bool started = false;     // x is set and its segment begun
     bool reaches = false;
+    bool lead_counted = false;  // x's verdict is in the report
     DofVector x;              // the new configuration
-    SegmentProgress segment;  // from -> x
+    SegmentProgress segment;  // from -> x, x first
+    LeadCheck lead;           // x's verdict, from the segment's first batch
   };
 
   static constexpr std::size_t at(int i) noexcept { return static_cast<std::size_t>(i); }
@@ -146,6 +149,8 @@ class PmdConnectPlanner : public IncrementalPlanner<PmdConnectPlanner<MaxNodes>>
   void sample(DofVector& x) noexcept;
   void begin_extension(int tree, int from, bool connecting) noexcept;
   Outcome extension_unit(PlanResult& result, std::int64_t left, Status* stop) noexcept;
+  // x's verdict into the report; false when x is invalid (the extension is trapped).
+  bool count_end(PlanResult& result, bool valid, Rejection why, const Contact& contact) noexcept;
   void note_failure(FailureCause cause) noexcept;
   void end_iteration(PlanResult& result) noexcept;
   Status direct_unit(PlanResult& result, std::int64_t left) noexcept;
@@ -234,8 +239,20 @@ void PmdConnectPlanner<MaxNodes>::begin_extension(int tree, int from, bool conne
   ext_.tree = tree;
   ext_.from = from;
   ext_.connecting = connecting;
-  ext_.end_checked = false;
+  ext_.started = false;
   phase_ = Phase::Extend;
+}
+
+template <int MaxNodes>
+bool PmdConnectPlanner<MaxNodes>::count_end(PlanResult& result, bool valid, Rejection why,
+                                            const Contact& contact) noexcept {
+  count_sample(valid, why, contact, report(result), rejections_);
+  if (valid) return true;
+  bool hand = why == Rejection::JointRange || why == Rejection::HandSelf;
+  if (contact.a >= 0) hand = hand || hand_shape_[at(contact.a)];
+  if (why == Rejection::ArmSelf && contact.b >= 0) hand = hand || hand_shape_[at(contact.b)];
+  note_failure(hand ? FailureCause::Hand : FailureCause::Arm);
+  return false;
 }
 
 template <int MaxNodes>
@@ -264,15 +281,19 @@ void PmdConnectPlanner<MaxNodes>::end_iteration(PlanResult& result) noexcept {
   report(result).j = j_;
 }
 
-// One unit of an EXTEND: the new configuration's check, or a piece of its
-// segment check. Pending while the segment is unfinished.
+// One unit of an EXTEND: the new configuration x's check, or a piece of the
+// segment check from `from` to x; while few new configurations are rejected
+// (lead_in_batch), x goes first in the segment's first batch instead
+// (LeadCheck: x's verdict is the one of checking it alone). Pending while
+// the segment is unfinished.
 template <int MaxNodes>
 typename PmdConnectPlanner<MaxNodes>::Outcome PmdConnectPlanner<MaxNodes>::extension_unit(
     PlanResult& result, std::int64_t left, Status* stop) noexcept {
   const int tree = ext_.tree;
   const DofVector& q_from = trees_.node(tree, ext_.from);
   const DofVector& target = ext_.connecting ? trees_.node(1 - tree, new_a_) : target_;
-  if (!ext_.end_checked) {
+  Local local(CheckerValidity{&checker_, &ext_.lead}, req_.params.edge_resolution);
+  if (!ext_.started) {
     const DofVector delta = target - q_from;
     const double d = delta.norm();
     if (d == 0.0) return Outcome::Reached;  // already there (ext_.from is the node)
@@ -284,28 +305,33 @@ typename PmdConnectPlanner<MaxNodes>::Outcome PmdConnectPlanner<MaxNodes>::exten
     ext_.reaches = d <= step;
     // Reaching copies the target exactly, so meeting trees share the configuration bit for bit.
     ext_.x = ext_.reaches ? target : DofVector(q_from + (step / d) * delta);
-    Rejection why = Rejection::None;
-    Contact contact;
-    DimensionReport& rep = report(result);
-    ++rep.samples;
-    if (!checker_.valid(ext_.x, &why, &contact)) {
-      rep.rejected[static_cast<std::size_t>(why)] += 1;
-      rejections_.note(why, contact);
-      bool hand = why == Rejection::JointRange || why == Rejection::HandSelf;
-      if (contact.a >= 0) hand = hand || hand_shape_[at(contact.a)];
-      if (why == Rejection::ArmSelf && contact.b >= 0) hand = hand || hand_shape_[at(contact.b)];
-      note_failure(hand ? FailureCause::Hand : FailureCause::Arm);
-      return Outcome::Trapped;
+    ext_.lead = LeadCheck{};
+    ext_.started = true;
+    ext_.lead_counted = !lead_in_batch(report(result));
+    if (ext_.lead_counted) {  // x on its own first
+      Rejection why = Rejection::None;
+      Contact contact;
+      const bool valid = checker_.valid(ext_.x, &why, &contact);
+      if (!count_end(result, valid, why, contact)) return Outcome::Trapped;
+      local.begin_segment(ext_.segment, q_from, ext_.x, false);
+      return Outcome::Pending;
     }
-    Local local(CheckerValidity{&checker_}, req_.params.edge_resolution);
-    local.begin_segment(ext_.segment, q_from, ext_.x, false);  // x was just checked
-    ext_.end_checked = true;
-    return Outcome::Pending;
+    ext_.lead.pending = true;
+    local.begin_segment(ext_.segment, q_from, ext_.x, true);
   }
-  Local local(CheckerValidity{&checker_}, req_.params.edge_resolution);
   const SegmentState st = local.advance_segment(ext_.segment, left);
+  if (ext_.lead.decided && !ext_.lead_counted) {
+    ext_.lead_counted = true;
+    if (!count_end(result, ext_.lead.valid, ext_.lead.why, ext_.lead.contact)) return Outcome::Trapped;
+  }
   if (st == SegmentState::Pending) return Outcome::Pending;
   if (st == SegmentState::Blocked) {
+    if (!ext_.lead_counted) {  // blocked before any check (a segment too long to sample): x on its own
+      Rejection why = Rejection::None;
+      Contact contact;
+      const bool valid = checker_.valid(ext_.x, &why, &contact);
+      if (!count_end(result, valid, why, contact)) return Outcome::Trapped;
+    }
     note_failure(FailureCause::Segment);
     return Outcome::Trapped;
   }

@@ -43,11 +43,37 @@ inline bool edge_resolution_allowed(double resolution, const RobotModel& robot) 
          (robot.max_edge_resolution <= 0.0 || resolution <= robot.max_edge_resolution);
 }
 
-// Validity functor for the local planner: one counted check per state.
+// An extension's new configuration checked in its segment's first batch
+// (ConfigChecker::valid_lead) instead of on its own: set `pending`, then
+// check the segment with its end first (begin_segment with check_end). The
+// first batch decides the end as valid() would (`valid`, `why`, `contact`)
+// and sets `decided`; a segment blocked before any check leaves it pending.
+struct LeadCheck {
+  bool pending = false;
+  bool decided = false;
+  bool valid = false;
+  Rejection why = Rejection::None;
+  Contact contact;
+};
+
+// Validity functor for the local planner: one counted check per state. With
+// `lead` set and pending, its next batch is valid_lead's.
 struct CheckerValidity {
   ConfigChecker* checker;
+  LeadCheck* lead = nullptr;
   bool operator()(const DofVector& x) const noexcept { return checker->valid(x); }
-  BatchVerdict batch(const DofVector* xs, int n) const noexcept { return checker->valid_batch(xs, n); }
+  BatchVerdict batch(const DofVector* xs, int n) const noexcept {
+    if (lead == nullptr || !lead->pending) return checker->valid_batch(xs, n);
+    lead->pending = false;
+    lead->decided = true;
+    BatchVerdict rest;
+    lead->valid = checker->valid_lead(xs, n, &lead->why, &lead->contact, &rest);
+    if (lead->valid) return rest;
+    BatchVerdict v;
+    v.first_invalid = 0;
+    v.evaluated = rest.evaluated;
+    return v;
+  }
 };
 
 // Fills result.path_length (docs/FORMATS.md's metric: normalized joint units over

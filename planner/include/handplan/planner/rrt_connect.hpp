@@ -9,7 +9,10 @@
 // EXTENDs toward the new node again and again until it reaches it (solved) or
 // is trapped. Then the trees swap roles. No goal bias (standard RRT-Connect).
 // Each extension checks its new configuration, then the segment from its
-// parent with the local planner at params.edge_resolution. Nearest neighbours
+// parent with the local planner at params.edge_resolution; while few new
+// configurations are rejected (lead_in_batch), the new configuration goes
+// first in the segment's first batch instead (LeadCheck), with the verdict,
+// reason and contact of checking it alone. Nearest neighbours
 // by brute force (Euclidean in planning coordinates), ties to the older node.
 // The path is the chain start root .. meeting node .. goal root, then smoothed
 // (params.smoothing). Stops and their statuses: full_space.hpp; both trees
@@ -70,7 +73,7 @@ class RrtConnectPlanner {
   // One EXTEND of `tree` from its node `from` toward `target`. *added: the
   // node that ends there (Advanced, Reached). *stop: Cancelled or
   // BudgetExhausted when polling stopped it (then Trapped).
-  Extend extend(int tree, int from, const DofVector& target, const PlanRequest& request, int limit, Local& local,
+  Extend extend(int tree, int from, const DofVector& target, const PlanRequest& request, int limit, double resolution,
                 DimensionReport& rep, int* added, Status* stop) noexcept;
 
   ConfigChecker checker_;
@@ -83,7 +86,7 @@ class RrtConnectPlanner {
 
 template <int MaxNodes>
 typename RrtConnectPlanner<MaxNodes>::Extend RrtConnectPlanner<MaxNodes>::extend(
-    int tree, int from, const DofVector& target, const PlanRequest& request, int limit, Local& local,
+    int tree, int from, const DofVector& target, const PlanRequest& request, int limit, double resolution,
     DimensionReport& rep, int* added, Status* stop) noexcept {
   const DofVector& q_from = trees_.node(tree, from);
   const DofVector delta = target - q_from;
@@ -99,8 +102,21 @@ typename RrtConnectPlanner<MaxNodes>::Extend RrtConnectPlanner<MaxNodes>::extend
   const bool reaches = d <= step;
   // Reaching copies the target exactly, so meeting trees share the configuration bit for bit.
   const DofVector x = reaches ? target : DofVector(q_from + (step / d) * delta);
-  if (!check_counted(checker_, x, rep, rejections_)) return Extend::Trapped;
-  if (!local.check_segment(q_from, x, false)) return Extend::Trapped;
+  if (!lead_in_batch(rep)) {
+    if (!check_counted(checker_, x, rep, rejections_)) return Extend::Trapped;
+    if (!Local(CheckerValidity{&checker_}, resolution).check_segment(q_from, x, false)) return Extend::Trapped;
+  } else {
+    // x first in its segment's first batch, decided as a check of x alone.
+    LeadCheck lead;
+    lead.pending = true;
+    const bool free = Local(CheckerValidity{&checker_, &lead}, resolution).check_segment(q_from, x, true);
+    if (!lead.decided) {  // blocked before any check (a segment too long to sample)
+      check_counted(checker_, x, rep, rejections_);
+      return Extend::Trapped;
+    }
+    count_sample(lead.valid, lead.why, lead.contact, rep, rejections_);
+    if (!lead.valid || !free) return Extend::Trapped;
+  }
   *added = trees_.add(tree, x, from);
   return reaches ? Extend::Reached : Extend::Advanced;
 }
@@ -119,7 +135,6 @@ Status RrtConnectPlanner<MaxNodes>::plan(const PlanRequest& request, PlanResult&
   Status st = begin_full_space_run(checker_, rejections_, rng_, request, result, x_start, x_goal);
   if (st != Status::Ok) return result.status = st;
   DimensionReport& rep = result.per_dim[0];
-  Local local(CheckerValidity{&checker_}, p.edge_resolution);
   trees_.reset(x_start, x_goal);
 
   const int dims = checker_.space().dims();
@@ -137,7 +152,7 @@ Status RrtConnectPlanner<MaxNodes>::plan(const PlanRequest& request, PlanResult&
     if (st != Status::Ok) break;
     sample_full_space(rng_, dims, x_rand);
     int new_a = -1;
-    const Extend ea = extend(a, nearest(a, x_rand), x_rand, request, limit, local, rep, &new_a, &st);
+    const Extend ea = extend(a, nearest(a, x_rand), x_rand, request, limit, p.edge_resolution, rep, &new_a, &st);
     if (ea == Extend::Full) st = node_limit_status(limit, MaxNodes);
     if (st != Status::Ok || ea == Extend::Trapped) continue;
     // CONNECT: the other tree extends toward the new node until it gets there or is trapped.
@@ -146,7 +161,7 @@ Status RrtConnectPlanner<MaxNodes>::plan(const PlanRequest& request, PlanResult&
     int from = nearest(b, target);  // afterwards the node just added is always the nearest
     for (;;) {
       int new_b = -1;
-      const Extend eb = extend(b, from, target, request, limit, local, rep, &new_b, &st);
+      const Extend eb = extend(b, from, target, request, limit, p.edge_resolution, rep, &new_b, &st);
       if (eb == Extend::Full) st = node_limit_status(limit, MaxNodes);
       if (st != Status::Ok || eb == Extend::Trapped) break;
       if (eb == Extend::Reached) {

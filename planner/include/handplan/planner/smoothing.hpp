@@ -167,39 +167,27 @@ class ShortcutRun {
     stage_ = Stage::Check;
   }
 
-  // Cheapest rejections first: the new points, then the shortcut, then the
-  // pieces of old segments that become segments of their own.
+  // The shortcut first, its new points first in its first batch (a batch of
+  // the batched checker costs about what one point on its own costs), then
+  // the pieces of old segments that become segments of their own.
   void check(std::int64_t left) noexcept {
     const WaypointPath<N>& path = *path_;
-    for (; check_index_ < 5; ++check_index_, segment_started_ = false) {
-      switch (check_index_) {
-        case 0:
-          if (!pa_.snapped && !planner_->check_state(a_)) return reject();
-          if (left > 0 && !pa_.snapped && --left == 0) return next_and_pause();
-          break;
-        case 1:
-          if (!pb_.snapped && !planner_->check_state(b_)) return reject();
-          if (left > 0 && !pb_.snapped && --left == 0) return next_and_pause();
-          break;
-        default: {
-          const bool needed = check_index_ == 2 || (check_index_ == 3 ? !pa_.snapped : !pb_.snapped);
-          if (!needed) break;
-          if (!segment_started_) {
-            if (check_index_ == 2) planner_->begin_segment(segment_, a_, b_, false);
-            if (check_index_ == 3) planner_->begin_segment(segment_, path[keep_to_], a_, false);
-            if (check_index_ == 4) planner_->begin_segment(segment_, b_, path[resume_], false);
-            segment_started_ = true;
-          }
-          const std::int64_t before = planner_->checks();
-          const SegmentState st = planner_->advance_segment(segment_, left);
-          if (st == SegmentState::Blocked) return reject();
-          if (st == SegmentState::Pending) return;  // out of budget: resume here
-          if (left > 0) {
-            left -= planner_->checks() - before;
-            if (left <= 0) return next_and_pause();
-          }
-          break;
-        }
+    for (; check_index_ < 3; ++check_index_, segment_started_ = false) {
+      const bool needed = check_index_ == 0 || (check_index_ == 1 ? !pa_.snapped : !pb_.snapped);
+      if (!needed) continue;
+      if (!segment_started_) {
+        if (check_index_ == 0) planner_->begin_segment(segment_, a_, b_, !pb_.snapped, !pa_.snapped);
+        if (check_index_ == 1) planner_->begin_segment(segment_, path[keep_to_], a_, false);
+        if (check_index_ == 2) planner_->begin_segment(segment_, b_, path[resume_], false);
+        segment_started_ = true;
+      }
+      const std::int64_t before = planner_->checks();
+      const SegmentState st = planner_->advance_segment(segment_, left);
+      if (st == SegmentState::Blocked) return reject();
+      if (st == SegmentState::Pending) return;  // out of budget: resume here
+      if (left > 0) {
+        left -= planner_->checks() - before;
+        if (left <= 0) return next_and_pause();
       }
     }
     apply();
@@ -208,7 +196,7 @@ class ShortcutRun {
   void next_and_pause() noexcept {
     ++check_index_;
     segment_started_ = false;
-    if (check_index_ >= 5) apply();
+    if (check_index_ >= 3) apply();
   }
   void reject() noexcept { stage_ = Stage::Draw; }
 
@@ -243,7 +231,7 @@ class ShortcutRun {
   PathPoint pa_{0, true, 0.0}, pb_{0, true, 0.0};
   std::size_t keep_to_ = 0, resume_ = 0, new_size_ = 0;
   DofVector a_, b_;
-  int check_index_ = 0;          // 0 a, 1 b, 2 a-b, 3 keep_to-a, 4 b-resume
+  int check_index_ = 0;          // 0 a-b (a and b first), 1 keep_to-a, 2 b-resume
   bool segment_started_ = false;
   SegmentProgress segment_;
 };

@@ -92,14 +92,7 @@ struct Context {
   }
 
   // The bookkeeping of check() for a verdict found ahead (a batch's lane).
-  void count(bool ok, Rejection why, const Contact& contact) noexcept {
-    DimensionReport& rep = report();
-    ++rep.samples;
-    if (!ok) {
-      rep.rejected[static_cast<std::size_t>(why)] += 1;
-      rejections.note(why, contact);
-    }
-  }
+  void count(bool ok, Rejection why, const Contact& contact) noexcept { count_sample(ok, why, contact, report(), rejections); }
 };
 
 }  // namespace handplan::find_path
