@@ -109,33 +109,37 @@ const char* rejection_name(Rejection r) noexcept {
   return "unknown";
 }
 
+namespace {
+// Counts one more for pair i and keeps `top` the lowest index of the largest
+// count: only pair i's count changed, and counts only grow.
+void count_pair(std::int32_t* counts, std::size_t i, int& top) noexcept {
+  const std::int32_t c = ++counts[i];
+  const int index = static_cast<int>(i);
+  if (top < 0 || c > counts[static_cast<std::size_t>(top)] || (c == counts[static_cast<std::size_t>(top)] && index < top)) {
+    top = index;
+  }
+}
+}  // namespace
+
 void RejectionStats::note(Rejection why, const Contact& c) noexcept {
   by_reason[static_cast<std::size_t>(why)] += 1;
   if (c.a < 0 || c.b < 0) return;
   if (c.kind == ContactKind::Scene) {
-    scene_pairs[static_cast<std::size_t>(c.a * kMaxObstacles + c.b)] += 1;
+    count_pair(scene_pairs.data(), static_cast<std::size_t>(c.a * kMaxObstacles + c.b), top_scene_);
   } else if (c.kind == ContactKind::Self) {
-    self_pairs[static_cast<std::size_t>(c.a * kMaxRobotShapes + c.b)] += 1;
+    count_pair(self_pairs.data(), static_cast<std::size_t>(c.a * kMaxRobotShapes + c.b), top_self_);
   }
 }
 
 Contact RejectionStats::most_frequent(ContactKind kind, std::int32_t* count) const noexcept {
   Contact best;
   std::int32_t best_count = 0;
-  if (kind == ContactKind::Scene) {
-    for (std::size_t i = 0; i < scene_pairs.size(); ++i) {
-      if (scene_pairs[i] > best_count) {
-        best_count = scene_pairs[i];
-        best = Contact{ContactKind::Scene, static_cast<int>(i / kMaxObstacles), static_cast<int>(i % kMaxObstacles)};
-      }
-    }
-  } else if (kind == ContactKind::Self) {
-    for (std::size_t i = 0; i < self_pairs.size(); ++i) {
-      if (self_pairs[i] > best_count) {
-        best_count = self_pairs[i];
-        best = Contact{ContactKind::Self, static_cast<int>(i / kMaxRobotShapes), static_cast<int>(i % kMaxRobotShapes)};
-      }
-    }
+  if (kind == ContactKind::Scene && top_scene_ >= 0) {
+    best_count = scene_pairs[static_cast<std::size_t>(top_scene_)];
+    best = Contact{ContactKind::Scene, top_scene_ / kMaxObstacles, top_scene_ % kMaxObstacles};
+  } else if (kind == ContactKind::Self && top_self_ >= 0) {
+    best_count = self_pairs[static_cast<std::size_t>(top_self_)];
+    best = Contact{ContactKind::Self, top_self_ / kMaxRobotShapes, top_self_ % kMaxRobotShapes};
   }
   if (count != nullptr) *count = best_count;
   return best;

@@ -664,3 +664,55 @@ TEST_CASE("plan() allocates nothing") {
   CHECK(status[2] == Status::Ok);
   CHECK(status[3] == Status::CapacityExhausted);
 }
+
+TEST_CASE("RejectionStats keeps the most frequent pair a scan of its counts finds (seeded sweep)") {
+  // note() keeps the top pair up to date; a scan for the largest count, the
+  // lowest index among equals, is the reference.
+  Rng rng(test::sweep_seed(1) + 91);
+  auto stats = std::make_unique<RejectionStats>();
+  int cases = 0, ties = 0;
+  for (int c = 0; c < test::sweep_count(200); ++c) {
+    stats->clear();
+    // Few distinct pairs, so that counts tie often.
+    const int shapes = 1 + static_cast<int>(rng.below(6));
+    const int notes = static_cast<int>(rng.below(60));
+    for (int n = 0; n < notes; ++n) {
+      const bool scene = rng.uniform() < 0.5;
+      const int a = static_cast<int>(rng.below(static_cast<std::uint32_t>(shapes)));
+      const int b = static_cast<int>(rng.below(static_cast<std::uint32_t>(shapes)));
+      stats->note(scene ? Rejection::Scene : Rejection::HandSelf, Contact{scene ? ContactKind::Scene : ContactKind::Self, a, b});
+    }
+    for (const ContactKind kind : {ContactKind::Scene, ContactKind::Self}) {
+      const bool scene = kind == ContactKind::Scene;
+      const std::int32_t* counts = scene ? stats->scene_pairs.data() : stats->self_pairs.data();
+      const std::size_t size = scene ? stats->scene_pairs.size() : stats->self_pairs.size();
+      const int stride = scene ? kMaxObstacles : kMaxRobotShapes;
+      std::int32_t best = 0;
+      std::size_t at = 0;
+      int equal = 0;
+      for (std::size_t i = 0; i < size; ++i) {
+        if (counts[i] > best) {
+          best = counts[i];
+          at = i;
+          equal = 1;
+        } else if (counts[i] == best && best > 0) {
+          ++equal;
+        }
+      }
+      std::int32_t count = -1;
+      const Contact top = stats->most_frequent(kind, &count);
+      CHECK(count == best);
+      if (best > 0) {
+        CHECK(top.kind == kind);
+        CHECK(top.a == static_cast<int>(at) / stride);
+        CHECK(top.b == static_cast<int>(at) % stride);
+        ties += equal > 1 ? 1 : 0;
+      } else {
+        CHECK(top.a == -1);
+      }
+      ++cases;
+    }
+  }
+  MESSAGE(cases << " summaries, " << ties << " with a tie for the top");
+  CHECK(ties > 0);
+}

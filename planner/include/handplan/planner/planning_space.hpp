@@ -70,8 +70,14 @@ struct RejectionStats {
   std::array<std::int32_t, kMaxRobotShapes * kMaxRobotShapes> self_pairs{};
   void clear() noexcept { *this = RejectionStats{}; }
   void note(Rejection why, const Contact& c) noexcept;
-  // The most frequent scene (or self) pair: a = robot shape, b = obstacle (or shape); count 0 if none.
+  // The most frequent scene (or self) pair: a = robot shape, b = obstacle (or
+  // shape), the lowest index among equals; count 0 if none. Kept up to date
+  // by note(), so that asking costs nothing.
   Contact most_frequent(ContactKind kind, std::int32_t* count) const noexcept;
+
+ private:
+  // Index into scene_pairs / self_pairs of the most frequent pair (-1: none).
+  int top_scene_ = -1, top_self_ = -1;
 };
 
 // Validity of planning configurations: joint ranges, then the scene, the

@@ -34,9 +34,10 @@
 // configuration's check, a piece of a segment check (paused and resumed at the
 // step's allowance; the first piece holds the new configuration when it goes
 // in the segment's first batch, docs/PLANNER.md "Extensions"), one smoothing
-// attempt's checks; a unit without a check counts as one. plan() = begin() + step(0). Limits as the full-space
-// baselines (full_space.hpp): node limit, max_trials * node-limit iterations
-// (NoPath), max_checks (BudgetExhausted), cancel (Cancelled); a found path is
+// attempt's checks; a unit without a check counts as one. plan() = begin() +
+// step(0). Limits as the full-space baselines (full_space.hpp): node limit,
+// max_trials * node-limit iterations (NoPath), max_checks
+// (BudgetExhausted), cancel (Cancelled); a found path is
 // always smoothed and returned. Allocation-free and exception-free after
 // construction; ~1.5 MB at the default capacity (kConnectNodes, about FIND
 // PATH's roadmap): make it static or allocate it once.
@@ -151,6 +152,8 @@ class PmdConnectPlanner : public IncrementalPlanner<PmdConnectPlanner<MaxNodes>>
   Outcome extension_unit(PlanResult& result, std::int64_t left, Status* stop) noexcept;
   // x's verdict into the report; false when x is invalid (the extension is trapped).
   bool count_end(PlanResult& result, bool valid, Rejection why, const Contact& contact) noexcept;
+  // x checked on its own, into the report; false when x is invalid.
+  bool check_end(PlanResult& result) noexcept;
   void note_failure(FailureCause cause) noexcept;
   void end_iteration(PlanResult& result) noexcept;
   Status direct_unit(PlanResult& result, std::int64_t left) noexcept;
@@ -256,6 +259,14 @@ bool PmdConnectPlanner<MaxNodes>::count_end(PlanResult& result, bool valid, Reje
 }
 
 template <int MaxNodes>
+bool PmdConnectPlanner<MaxNodes>::check_end(PlanResult& result) noexcept {
+  Rejection why = Rejection::None;
+  Contact contact;
+  const bool valid = checker_.valid(ext_.x, &why, &contact);
+  return count_end(result, valid, why, contact);
+}
+
+template <int MaxNodes>
 void PmdConnectPlanner<MaxNodes>::note_failure(FailureCause cause) noexcept {
   failures_[static_cast<std::size_t>(j_ - 1)][static_cast<std::size_t>(cause)] += 1;
   hand_trapped_ = hand_trapped_ || cause == FailureCause::Hand;
@@ -309,10 +320,7 @@ typename PmdConnectPlanner<MaxNodes>::Outcome PmdConnectPlanner<MaxNodes>::exten
     ext_.started = true;
     ext_.lead_counted = !lead_in_batch(report(result));
     if (ext_.lead_counted) {  // x on its own first
-      Rejection why = Rejection::None;
-      Contact contact;
-      const bool valid = checker_.valid(ext_.x, &why, &contact);
-      if (!count_end(result, valid, why, contact)) return Outcome::Trapped;
+      if (!check_end(result)) return Outcome::Trapped;
       local.begin_segment(ext_.segment, q_from, ext_.x, false);
       return Outcome::Pending;
     }
@@ -326,12 +334,8 @@ typename PmdConnectPlanner<MaxNodes>::Outcome PmdConnectPlanner<MaxNodes>::exten
   }
   if (st == SegmentState::Pending) return Outcome::Pending;
   if (st == SegmentState::Blocked) {
-    if (!ext_.lead_counted) {  // blocked before any check (a segment too long to sample): x on its own
-      Rejection why = Rejection::None;
-      Contact contact;
-      const bool valid = checker_.valid(ext_.x, &why, &contact);
-      if (!count_end(result, valid, why, contact)) return Outcome::Trapped;
-    }
+    // Blocked before any check (a segment too long to sample): x on its own.
+    if (!ext_.lead_counted && !check_end(result)) return Outcome::Trapped;
     note_failure(FailureCause::Segment);
     return Outcome::Trapped;
   }
