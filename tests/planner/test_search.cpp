@@ -19,6 +19,13 @@
 
 using namespace handplan;
 
+// GCC 12 -O3 warns that the tail of a fixed-max-size Eigen vector "may be used
+// uninitialized" after inlining a vectorized dot product over a short vector
+// (a false positive: Eigen reads only size() entries).
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
+
 namespace {
 
 using TestMap = Roadmap<64, 512>;
