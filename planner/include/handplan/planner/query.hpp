@@ -45,9 +45,10 @@ inline bool edge_resolution_allowed(double resolution, const RobotModel& robot) 
 
 // An extension's new configuration checked in its segment's first batch
 // (ConfigChecker::valid_lead) instead of on its own: set `pending`, then
-// check the segment with its end first (begin_segment with check_end). The
-// first batch decides the end as valid() would (`valid`, `why`, `contact`)
-// and sets `decided`; a segment blocked before any check leaves it pending.
+// check the segment with its end first (begin_segment with check_end, not
+// check_from). The first batch decides the end as valid() would (`valid`,
+// `why`, `contact`) and sets `decided`; a segment blocked before any check
+// leaves it pending.
 struct LeadCheck {
   bool pending = false;
   bool decided = false;
