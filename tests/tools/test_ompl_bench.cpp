@@ -78,7 +78,42 @@ TEST_CASE("handplan-ompl-bench --json: all 9 planners on scenario 1, bench's key
   CHECK(rows[0]["pmd_time_ratio"].get<double>() == doctest::Approx(1.0));
 
   // The CSV: a header and one line per run.
-  CHECK(lines_of(csv).size() == 1 + planners.size());
+  const std::vector<std::string> csv_lines = lines_of(csv);
+  CHECK(csv_lines.size() == 1 + planners.size());
+  // handplan's CPU time spans plan() alone, as its wall time does (the
+  // planner's init, which builds the collision world, is outside both), so
+  // for its single-threaded planners it exceeds the wall time by no more than
+  // the clocks' reads (50 us of slack for a VM's accounting).
+  auto fields = [](const std::string& line) {
+    std::vector<std::string> out;
+    std::string cell;
+    for (const char c : line) {
+      if (c == ',') {
+        out.push_back(cell);
+        cell.clear();
+      } else {
+        cell += c;
+      }
+    }
+    out.push_back(cell);
+    return out;
+  };
+  REQUIRE(!csv_lines.empty());
+  const std::vector<std::string> header = fields(csv_lines[0]);
+  REQUIRE(header.size() >= 7);
+  REQUIRE(header[1] == "planner");
+  REQUIRE(header[5] == "time_us");
+  REQUIRE(header[6] == "cpu_us");
+  int handplan_runs = 0;
+  for (std::size_t k = 1; k < csv_lines.size(); ++k) {
+    const std::vector<std::string> f = fields(csv_lines[k]);
+    REQUIRE(f.size() >= 7);
+    if (starts_with(f[1], "ompl-")) continue;
+    CAPTURE(csv_lines[k]);
+    CHECK(std::stod(f[6]) <= std::stod(f[5]) + 50.0);
+    ++handplan_runs;
+  }
+  CHECK(handplan_runs == 4);
 
   // The log: OMPL's header lines, then per planner its name, common
   // properties, run properties and "1 runs", each block closed by ".".

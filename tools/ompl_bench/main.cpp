@@ -76,13 +76,6 @@ std::string log_path(const std::string& file, const std::string& scenario, bool 
   return has_ext ? file.substr(0, dot) + "-" + scenario + file.substr(dot) : file + "-" + scenario;
 }
 
-// CPU time of this process (to the nanosecond; see ompl_query.cpp).
-double process_cpu_us() {
-  timespec t{};
-  if (clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t) != 0) return 0.0;
-  return static_cast<double>(t.tv_sec) * 1e6 + static_cast<double>(t.tv_nsec) * 1e-3;
-}
-
 std::string first_line_with(const std::string& file, const std::string& prefix) {
   std::ifstream in(file);
   std::string line;
@@ -148,9 +141,10 @@ ob::RunRecord run_handplan(const hp::io::ScenarioFile& s, const std::string& pla
   params.checker = checker;
   params.seed = seed;
   params.mode = hp::EdgeMode::Lazy;  // `handplan bench`'s default mode
-  const double cpu0 = process_cpu_us();
+  // CPU time over plan() alone, the span of the wall time (run_planner's
+  // init of the planner, its robot and scene, is outside both, as OMPL's
+  // SimpleSetup and validity checker are).
   const hp::io::PlanRun& run = hp::io::run_planner(s, planner, params);
-  const double cpu1 = process_cpu_us();
   ob::RunRecord rec;
   rec.planner = planner;
   rec.seed = seed;
@@ -174,7 +168,7 @@ ob::RunRecord run_handplan(const hp::io::ScenarioFile& s, const std::string& pla
   rec.solved = run.result.solved;
   rec.status_enum = rec.solved ? ob::ompl_exact_solution_status() : ob::ompl_abort_status();
   rec.time_us = run.time_us;
-  rec.cpu_us = cpu1 - cpu0;
+  rec.cpu_us = run.cpu_us;
   rec.main_cpu_us = rec.cpu_us;  // one thread
   rec.checks = run.result.collision_checks;
   rec.nodes = run.result.nodes;

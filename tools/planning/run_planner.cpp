@@ -1,5 +1,7 @@
 #include "run_planner.hpp"
 
+#include <time.h>
+
 #include <chrono>
 #include <cmath>
 #include <memory>
@@ -13,6 +15,13 @@
 
 namespace handplan::io {
 namespace {
+
+// This process's CPU time, to the nanosecond.
+double process_cpu_us() {
+  timespec t{};
+  if (clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t) != 0) return 0.0;
+  return static_cast<double>(t.tv_sec) * 1e6 + static_cast<double>(t.tv_nsec) * 1e-3;
+}
 
 template <class Planner>
 PlanRun& run_one(const ScenarioFile& s, const std::string& name, const PlannerParams& params) {
@@ -33,9 +42,11 @@ PlanRun& run_one(const ScenarioFile& s, const std::string& name, const PlannerPa
   req.start = s.start.q;
   req.goal = s.goal.q;
   req.params = params;
+  const double cpu0 = process_cpu_us();
   const auto t0 = std::chrono::steady_clock::now();
   planner->plan(req, run.result);
   const auto t1 = std::chrono::steady_clock::now();
+  run.cpu_us = process_cpu_us() - cpu0;
   run.time_us = std::chrono::duration<double, std::micro>(t1 - t0).count();
   if (is_error(run.result.status)) {
     DofVector xs, xg;

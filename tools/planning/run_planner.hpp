@@ -14,6 +14,7 @@ namespace handplan::io {
 struct PlanRun {
   PlanResult result;
   double time_us = 0.0;          // wall time of plan(), smoothing included
+  double cpu_us = 0.0;           // CPU time of the process over the same span (CLOCK_PROCESS_CPUTIME_ID)
   const CollisionWorld* world = nullptr;
   int bad_dof = -1;              // for OutOfRange / NotInPmdMap / InvalidArgument
   bool init_failed = false;      // the planner refused the robot or scene (result.status says why)
