@@ -84,7 +84,7 @@ TEST_CASE("handplan-ompl-bench --json: all 9 planners on scenario 1, bench's key
   // planner's init, which builds the collision world, is outside both), so
   // for its single-threaded planners it exceeds the wall time by no more than
   // the clocks' reads (50 us of slack for a VM's accounting).
-  auto fields = [](const std::string& line) {
+  auto split_csv = [](const std::string& line) {
     std::vector<std::string> out;
     std::string cell;
     for (const char c : line) {
@@ -99,14 +99,14 @@ TEST_CASE("handplan-ompl-bench --json: all 9 planners on scenario 1, bench's key
     return out;
   };
   REQUIRE(!csv_lines.empty());
-  const std::vector<std::string> header = fields(csv_lines[0]);
+  const std::vector<std::string> header = split_csv(csv_lines[0]);
   REQUIRE(header.size() >= 7);
   REQUIRE(header[1] == "planner");
   REQUIRE(header[5] == "time_us");
   REQUIRE(header[6] == "cpu_us");
   int handplan_runs = 0;
   for (std::size_t k = 1; k < csv_lines.size(); ++k) {
-    const std::vector<std::string> f = fields(csv_lines[k]);
+    const std::vector<std::string> f = split_csv(csv_lines[k]);
     REQUIRE(f.size() >= 7);
     if (starts_with(f[1], "ompl-")) continue;
     CAPTURE(csv_lines[k]);
