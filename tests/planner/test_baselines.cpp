@@ -671,7 +671,9 @@ TEST_CASE("RejectionStats keeps the most frequent pair a scan of its counts find
   Rng rng(test::sweep_seed(1) + 91);
   auto stats = std::make_unique<RejectionStats>();
   int cases = 0, ties = 0;
-  for (int c = 0; c < test::sweep_count(200); ++c) {
+  // The sweep's count of cases, and more (at most 2,000) until a tie has come up.
+  const int wanted = test::sweep_count(200);
+  for (int c = 0; c < 2000 && (c < wanted || ties == 0); ++c) {
     stats->clear();
     // Few distinct pairs, so that counts tie often.
     const int shapes = 1 + static_cast<int>(rng.below(6));

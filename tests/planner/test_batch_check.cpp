@@ -384,7 +384,12 @@ void lead_sweep(const char* name) {
   Rng rng(test::sweep_seed(1) + 57);
   std::array<long, kRejectionKinds> by_reason{};
   long lead_valid = 0, rest_blocked = 0, rest_free = 0;
-  for (int c = 0; c < test::sweep_count(600); ++c) {
+  // The sweep's count of cases, and more (at most 4,000) until each kind of
+  // outcome the checks below need has come up: a reduced sweep on the
+  // cluttered scene may not meet them all.
+  const int count = test::sweep_count(600);
+  auto covered = [&] { return rest_blocked > 0 && rest_free > 0 && by_reason[static_cast<std::size_t>(Rejection::Scene)] > 0; };
+  for (int c = 0; c < 4000 && (c < count || !covered()); ++c) {
     const int n = 1 + static_cast<int>(rng.uniform() * kBatchLanes) % kBatchLanes;
     // A node near the start-goal line, a new configuration up to 0.3 away
     // (a hair past [0, 1] at times: hands outside their ranges).
